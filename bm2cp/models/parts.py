@@ -1,0 +1,376 @@
+"""Values flowing between the parts of a collaborative detector, and the interfaces of those parts.
+
+A model (:class:`bm2cp.models.detector.CollaborativeDetector`) is a composition of parts chosen by config::
+
+    points --LidarEncoder--> AgentFeatures ┐
+    images --CameraEncoder-> CameraFeatures ┴-ModalFusion-> AgentFeatures --BEVBackbone--> AgentFeatures
+      --Communication--> CommOutput (selected-cell mask + Messages) --receive + warp to ego--> (A_tot, C, H, W)
+      --CollabFusion--> (B, C, H, W) ego BEV --Head--> HeadOutput --decode--> Detections
+
+Either encoder may be absent from a model (``None``), and any agent may lack a sensor: an encoder still returns
+one (zero) map per agent, with ``valid[a] = False`` and an all-zero ``occupancy`` for an agent without it, so
+the later parts see fixed shapes and the modal fusion knows what is real.
+
+Shapes: ``A_tot`` agents of the batch (sample 0's agents first, ego first in each sample), ``B`` samples,
+``C`` channels, ``(ny, nx)`` BEV cells of the :class:`BEVGridSpec` in use. Feature maps are ``(C, ny, nx)``:
+row ``iy`` <-> y, column ``ix`` <-> x, cell ``(iy, ix)`` centred at ``(x_min + (ix + .5) vx, y_min + (iy + .5) vy)``.
+Frames: every per-agent map is in *that agent's own* LiDAR frame until the receiver warps it into the ego
+frame; fused maps, head outputs and detections are in the ego LiDAR frame.
+"""
+
+from __future__ import annotations
+
+import abc
+import enum
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import torch
+from torch import nn
+
+from bm2cp.data.sample import Batch
+from bm2cp.models.comm.message import Message
+
+
+# --------------------------------------------------------------------------------------------------- values
+@dataclass(frozen=True)
+class BEVGridSpec:
+    """A regular voxel grid over a point-cloud range.
+
+    Attributes:
+        pc_range: ``(x_min, y_min, z_min, x_max, y_max, z_max)`` in metres, in the grid owner's LiDAR frame.
+        voxel_size: ``(vx, vy, vz)`` metres; a pillar grid has ``vz = z_max - z_min`` (``nz = 1``).
+    """
+
+    pc_range: tuple[float, float, float, float, float, float]
+    voxel_size: tuple[float, float, float]
+
+    def __post_init__(self) -> None:
+        if len(self.pc_range) != 6 or len(self.voxel_size) != 3:
+            raise ValueError(f"pc_range needs 6 and voxel_size 3 values, got {self.pc_range}, {self.voxel_size}")
+        object.__setattr__(self, "pc_range", tuple(float(v) for v in self.pc_range))
+        object.__setattr__(self, "voxel_size", tuple(float(v) for v in self.voxel_size))
+        for axis in range(3):
+            extent = self.pc_range[axis + 3] - self.pc_range[axis]
+            if extent <= 0 or self.voxel_size[axis] <= 0:
+                raise ValueError(f"empty range or non-positive voxel size on axis {axis}: {self}")
+
+    def _count(self, axis: int) -> int:
+        n = (self.pc_range[axis + 3] - self.pc_range[axis]) / self.voxel_size[axis]
+        return max(1, int(round(n)))
+
+    @property
+    def nx(self) -> int:
+        return self._count(0)
+
+    @property
+    def ny(self) -> int:
+        return self._count(1)
+
+    @property
+    def nz(self) -> int:
+        return self._count(2)
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """``(ny, nx)``, the spatial shape of a BEV map on this grid."""
+        return (self.ny, self.nx)
+
+    def downsample(self, stride: int) -> "BEVGridSpec":
+        """The grid of a map downsampled ``stride`` times in x and y (same range, larger cells)."""
+        if self.nx % stride or self.ny % stride:
+            raise ValueError(f"grid {self.nx}x{self.ny} is not divisible by stride {stride}")
+        vx, vy, vz = self.voxel_size
+        return BEVGridSpec(pc_range=self.pc_range, voxel_size=(vx * stride, vy * stride, vz))
+
+    def cell_centers(self, device: torch.device | str | None = None) -> torch.Tensor:
+        """(ny, nx, 2) float32 ``(x, y)`` centre of every cell."""
+        x0, y0 = self.pc_range[0], self.pc_range[1]
+        vx, vy = self.voxel_size[0], self.voxel_size[1]
+        xs = x0 + (torch.arange(self.nx, device=device, dtype=torch.float32) + 0.5) * vx
+        ys = y0 + (torch.arange(self.ny, device=device, dtype=torch.float32) + 0.5) * vy
+        gy, gx = torch.meshgrid(ys, xs, indexing="ij")
+        return torch.stack([gx, gy], dim=-1)
+
+
+class CellModality(enum.IntEnum):
+    """What sensed a BEV cell, in BM2CP's preference order (a larger value is preferred)."""
+
+    NORMAL = 0  # neither sensor: features are zeros
+    CAMERA = 1
+    LIDAR = 2
+    HYBRID = 3  # both
+
+
+@dataclass
+class AgentFeatures:
+    """One feature map per agent of a batch, each in that agent's own LiDAR frame.
+
+    Attributes:
+        bev: (A_tot, C, ny, nx) float BEV features on ``grid``; zeros where an agent has no data.
+        grid: the grid of ``bev`` (of its ``(ny, nx)``; ``voxels`` use ``grid.nz`` layers).
+        valid: (A_tot,) bool, False for an agent without the producing sensor(s).
+        occupancy: (A_tot, 1, ny, nx) float in [0, 1]: 1 where the sensor saw something (non-empty pillar,
+            lifted camera mass); all zeros for an invalid agent.
+        voxels: optional (A_tot, C_v, nz, ny, nx) features before the collapse to BEV, for voxel-space modal
+            fusion (BM2CP); ``None`` when the producer does not keep them.
+        modality: optional (A_tot, 1, ny, nx) int64 :class:`CellModality` of each cell, set by modal fusion.
+    """
+
+    bev: torch.Tensor
+    grid: BEVGridSpec
+    valid: torch.Tensor
+    occupancy: torch.Tensor
+    voxels: torch.Tensor | None = None
+    modality: torch.Tensor | None = None
+
+    @property
+    def num_agents(self) -> int:
+        return int(self.bev.shape[0])
+
+    @property
+    def channels(self) -> int:
+        return int(self.bev.shape[1])
+
+
+@dataclass
+class CameraFeatures(AgentFeatures):
+    """Camera BEV features (an :class:`AgentFeatures`) plus the depth distribution they were lifted with.
+
+    Attributes:
+        depth_logits: optional (A_tot, N_cam, D, h, w) per-pixel depth-bin logits of the encoder's feature
+            resolution (for a depth loss / visualisation); ``None`` for encoders without explicit depth.
+        depth_bins: optional (D + 1,) bin edges in metres along the camera z axis.
+    """
+
+    depth_logits: torch.Tensor | None = None
+    depth_bins: torch.Tensor | None = None
+
+
+@dataclass
+class HeadOutput:
+    """Dense anchor-head predictions on one grid (ego BEV for B samples, or per agent for A_tot maps).
+
+    Attributes:
+        cls_logits: (N, K, ny, nx) classification logits, K anchors per cell.
+        box_reg: (N, K * 7, ny, nx) box residuals, anchor-major (anchor k uses channels 7k .. 7k + 6).
+        dir_logits: optional (N, K * 2, ny, nx) two-bin direction logits.
+        grid: the grid of these maps.
+    """
+
+    cls_logits: torch.Tensor
+    box_reg: torch.Tensor
+    dir_logits: torch.Tensor | None
+    grid: BEVGridSpec
+
+    def confidence(self) -> torch.Tensor:
+        """(N, 1, ny, nx) sigmoid classification score, max over anchors (Where2comm's confidence map)."""
+        return torch.sigmoid(self.cls_logits).amax(dim=1, keepdim=True)
+
+
+@dataclass
+class CommOutput:
+    """What each agent transmits.
+
+    Attributes:
+        mask: (A_tot, 1, ny, nx) float: 1 on the cells whose features the ego fuses (a collaborator's sent
+            cells; every cell for the ego, which needs no link to itself). Multiply-through keeps gradients
+            for soft masks.
+        messages: per sample, the messages its collaborators sent to its ego (no message from the ego).
+    """
+
+    mask: torch.Tensor
+    messages: list[list[Message]]
+
+
+@dataclass
+class Detections:
+    """Final boxes of one sample in its ego LiDAR frame.
+
+    Attributes:
+        boxes: (K, 7) float32 ``(x, y, z, l, w, h, yaw)``, K <= max_out, sorted by descending score.
+        scores: (K,) float32 in (0, 1).
+    """
+
+    boxes: torch.Tensor
+    scores: torch.Tensor
+
+    def __len__(self) -> int:
+        return int(self.scores.numel())
+
+
+@dataclass
+class ModelOutput:
+    """What ``CollaborativeDetector.forward`` returns.
+
+    Attributes:
+        head: ego predictions, one map per sample (B), after collaborative fusion; ``None`` for late fusion,
+            whose predictions are per agent only.
+        agent_head: optional per-agent predictions (A_tot maps, each in its agent's frame) from features
+            before fusion: late fusion's detections, Where2comm's confidence source.
+        messages: per sample, what its collaborators sent the ego (BEV cells, points or boxes).
+        comm_mask: optional (A_tot, 1, ny, nx) selected-cell mask of feature communication (for pictures).
+        aux_losses: extra weighted scalar losses computed by parts (e.g. a camera depth loss), added to the
+            total by ``loss``.
+    """
+
+    head: HeadOutput | None
+    messages: list[list[Message]]
+    agent_head: HeadOutput | None = None
+    comm_mask: torch.Tensor | None = None
+    aux_losses: dict[str, torch.Tensor] = field(default_factory=dict)
+
+
+@dataclass
+class LossOutput:
+    """A training loss: ``total`` for backward, ``terms`` (detached floats) for logging."""
+
+    total: torch.Tensor
+    terms: dict[str, float]
+
+
+# ----------------------------------------------------------------------------------------------- interfaces
+class LidarEncoder(nn.Module, abc.ABC):
+    """Points -> BEV (and optionally voxel) features per agent, voxelising in the model on the points' device.
+
+    ``forward(points)``: ``points`` has A_tot entries, each (N_i, 4) float32 ``x, y, z, intensity`` in the
+    agent's own LiDAR frame or ``None`` (no LiDAR). Returns :class:`AgentFeatures` on :attr:`grid` with
+    :attr:`out_channels` channels.
+    """
+
+    grid: BEVGridSpec
+    out_channels: int
+
+    @abc.abstractmethod
+    def forward(self, points: Sequence[torch.Tensor | None]) -> AgentFeatures: ...
+
+
+class CameraEncoder(nn.Module, abc.ABC):
+    """Images -> BEV (and optionally voxel) features per agent (lift-splat), in each agent's LiDAR frame.
+
+    ``forward(batch)`` reads ``batch.cameras`` (and may read ``batch.points`` / ``batch.to_ego`` for LiDAR
+    depth guidance). An agent with ``has_camera = False`` gets a zero map with ``valid = False``. Returns
+    :class:`CameraFeatures` on :attr:`grid` (which must equal the LiDAR encoder's when both exist).
+    """
+
+    grid: BEVGridSpec
+    out_channels: int
+
+    @abc.abstractmethod
+    def forward(self, batch: Batch) -> CameraFeatures: ...
+
+
+class ModalFusion(nn.Module, abc.ABC):
+    """LiDAR and camera features of the same agents -> one map per agent.
+
+    ``forward(lidar, camera)``: either may be ``None`` (the model has no such encoder); per agent, a missing
+    sensor shows as ``valid = False``. Returns :class:`AgentFeatures` with :attr:`out_channels` channels,
+    ``valid`` = either sensor valid, and ``modality`` filled when the fusion knows it.
+    """
+
+    out_channels: int
+
+    @abc.abstractmethod
+    def forward(self, lidar: AgentFeatures | None, camera: CameraFeatures | None) -> AgentFeatures: ...
+
+
+class BEVBackbone(nn.Module, abc.ABC):
+    """2D BEV network applied to every agent's map independently.
+
+    ``forward(features)`` -> :class:`AgentFeatures` with :attr:`out_channels` channels on
+    ``features.grid.downsample(self.stride)``; ``valid`` copied, ``occupancy`` / ``modality`` max-pooled.
+    """
+
+    out_channels: int
+    stride: int
+
+    @abc.abstractmethod
+    def forward(self, features: AgentFeatures) -> AgentFeatures: ...
+
+
+class Communication(nn.Module, abc.ABC):
+    """Decides which BEV cells each collaborator sends its ego and packs them into messages.
+
+    ``forward(features, *, record_len, to_ego, confidence)``: ``features`` are the per-agent maps (own
+    frames), ``record_len`` (B,), ``to_ego`` (A_tot, 4, 4) sender -> ego transforms (sent with each message),
+    ``confidence`` optional (A_tot, 1, ny, nx) per-agent confidence in [0, 1], given when
+    :attr:`needs_confidence` is True. Returns :class:`CommOutput`.
+    """
+
+    needs_confidence: bool = False
+
+    @abc.abstractmethod
+    def forward(
+        self,
+        features: AgentFeatures,
+        *,
+        record_len: torch.Tensor,
+        to_ego: torch.Tensor,
+        confidence: torch.Tensor | None,
+    ) -> CommOutput: ...
+
+
+class CollabFusion(nn.Module, abc.ABC):
+    """Per-sample fusion of the ego's map and the received, already warped, collaborator maps.
+
+    ``forward(features, mask, record_len)``: ``features`` (A_tot, C, ny, nx) in each sample's *ego* frame
+    (ego first per sample), ``mask`` (A_tot, 1, ny, nx) 1 where a map holds received data (0 outside the
+    sender's view / unsent cells), ``record_len`` (B,). Returns (B, :attr:`out_channels`, ny, nx).
+    """
+
+    out_channels: int
+
+    @abc.abstractmethod
+    def forward(self, features: torch.Tensor, mask: torch.Tensor, record_len: torch.Tensor) -> torch.Tensor: ...
+
+
+class DetectionHead(nn.Module, abc.ABC):
+    """Dense head with its targets, loss and decoding.
+
+    ``forward(bev (N, C, ny, nx), grid)`` -> :class:`HeadOutput`; ``loss(out, gt_boxes)`` with N GT tensors
+    (M_n, 7) in the frame of the maps -> :class:`LossOutput`; ``decode(out)`` -> N :class:`Detections`
+    (score threshold, rotated NMS, range filter) in the frame of the maps.
+    """
+
+    @abc.abstractmethod
+    def forward(self, bev: torch.Tensor, grid: BEVGridSpec) -> HeadOutput: ...
+
+    @abc.abstractmethod
+    def loss(self, out: HeadOutput, gt_boxes: Sequence[torch.Tensor]) -> LossOutput: ...
+
+    @abc.abstractmethod
+    def decode(self, out: HeadOutput) -> list[Detections]: ...
+
+
+def split_by_sample(x: torch.Tensor, record_len: torch.Tensor) -> list[torch.Tensor]:
+    """Split an (A_tot, ...) tensor into B tensors of (A_b, ...) along dim 0."""
+    return list(torch.split(x, [int(n) for n in record_len.tolist()], dim=0))
+
+
+def sample_offsets(record_len: torch.Tensor) -> list[int]:
+    """Index of each sample's ego agent in the A_tot axis (B values)."""
+    counts = [int(n) for n in record_len.tolist()]
+    return [int(sum(counts[:i])) for i in range(len(counts))]
+
+
+__all__ = [
+    "AgentFeatures",
+    "BEVBackbone",
+    "BEVGridSpec",
+    "CameraEncoder",
+    "CameraFeatures",
+    "CellModality",
+    "CollabFusion",
+    "CommOutput",
+    "Communication",
+    "DetectionHead",
+    "Detections",
+    "HeadOutput",
+    "LidarEncoder",
+    "LossOutput",
+    "Message",
+    "ModalFusion",
+    "ModelOutput",
+    "sample_offsets",
+    "split_by_sample",
+]
