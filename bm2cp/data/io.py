@@ -427,3 +427,29 @@ def write_json(path: str | Path, data: Any, *, indent: int | None = 2) -> None:
     """Write JSON (numpy values converted; NaN/inf refused), atomically."""
     text = json.dumps(to_plain(data), indent=indent, allow_nan=False)
     atomic_write_bytes(Path(path), text.encode("utf-8"))
+
+
+# ------------------------------------------------------------------------------------------ value checking
+def finite_array(path: str | Path, value: Any, shape: tuple[int, ...], what: str) -> np.ndarray:
+    """``value`` as a float64 array of ``shape`` (any nesting with the right number of elements, e.g. DAIR's
+    3x1 translations or 9-number ``cam_K``), all finite; otherwise DataFormatError naming ``what``."""
+    if value is None:
+        raise DataFormatError(path, f"{what} is missing")
+    try:
+        arr = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise DataFormatError(path, f"{what} is not a numeric array: {str(value)[:80]}") from None
+    if arr.size != int(np.prod(shape)):
+        raise DataFormatError(path, f"{what} must have shape {shape}, got {arr.shape}")
+    if not np.isfinite(arr).all():
+        raise DataFormatError(path, f"{what} holds a non-finite value")
+    return arr.reshape(shape)
+
+
+def require_key(path: str | Path, data: Any, key: str, where: str = "") -> Any:
+    """``data[key]`` or a DataFormatError saying which key is missing (``where`` names the enclosing part)."""
+    if not isinstance(data, dict):
+        raise DataFormatError(path, f"{where or 'file'} must be a mapping, got {type(data).__name__}")
+    if key not in data:
+        raise DataFormatError(path, f"missing key '{key}'" + (f" in {where}" if where else ""))
+    return data[key]

@@ -1,0 +1,306 @@
+"""OPV2V (and V2XSet, same layout) reader and writer.
+
+Layout (REFERENCES.md section 1)::
+
+    <root>/<split>/<scenario>/data_protocol.yaml
+    <root>/<split>/<scenario>/<cav_id>/<t:06d>.yaml | .pcd | _camera{0..3}.png [| _camera{i}_depth.png]
+
+Conversions at this boundary (CARLA is left-handed x forward, y right, z up, degrees):
+
+- poses ``[x, y, z, roll, yaw, pitch]`` -> 4x4 right-handed with :func:`carla_to_matrix` (and back);
+- points: the CARLA LiDAR frame is left-handed too, so ``y`` is negated on read and on write;
+- camera -> LiDAR is rebuilt from ``cords`` (camera world pose) and the UE4 -> OpenCV axis swap, as the
+  well-known loader does; ``extrinsic`` (LiDAR -> UE4 camera, left-handed) is only a fallback when ``cords`` is
+  missing, and the writer writes both consistently;
+- vehicles: centre = ``location + center`` added in the world frame, ``angle`` = [roll, yaw, pitch] degrees,
+  ``extent`` = half sizes; each box is expressed in the reading agent's LiDAR frame with yaw = heading of the
+  box's x axis projected to that frame's ground plane. The writer writes ``location`` = bottom centre and
+  ``center`` = [0, 0, h/2], so the world-frame and the actor-frame readings of ``center`` agree.
+
+Agent order: vehicle folders sorted by name as OpenCOOD does (first = default ego), roadside units (negative
+ids) after them. Timestamps of a scenario are those of its first agent; ``load`` includes every agent that has
+that timestamp. ``load_points=False`` / ``load_images=False`` give ``points=None`` / ``cameras=None``.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import numpy as np
+
+from bm2cp.data.io import (EGO_CAR_BOX, finite_array, read_depth_png, read_image, read_pcd, read_yaml,
+                           require_key, write_depth_png, write_image, write_pcd, write_yaml)
+from bm2cp.data.types import VEHICLE_CLASSES, AgentFrame, CameraView, DatasetIndex, ScenarioFrame
+from bm2cp.errors import DataFormatError
+from bm2cp.geometry.poses import carla_matrix, carla_to_matrix, matrix_to_carla, transform_points
+
+SPLITS = ("train", "validate", "test")
+_FLIP_Y = np.diag([1.0, -1.0, 1.0, 1.0])
+#: OpenCV camera axes (x right, y down, z forward) expressed in our right-handed camera body frame
+#: (x forward, y left, z up): the columns are the OpenCV axes.
+CV_TO_BODY = np.array([[0.0, 0.0, 1.0, 0.0], [-1.0, 0.0, 0.0, 0.0], [0.0, -1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]])
+#: The same swap in CARLA's left-handed UE4 camera axes (x forward, y right, z up).
+CV_TO_UE4 = _FLIP_Y @ CV_TO_BODY
+_CAMERA_KEY = re.compile(r"^camera(\d+)$")
+
+
+def _is_frame_yaml(p: Path) -> bool:
+    return p.suffix == ".yaml" and p.stem.isdigit() and "additional" not in p.name
+
+
+def sort_agent_folders(names: list[str]) -> list[str]:
+    """Vehicle folders by name (OpenCOOD's order), then roadside units (negative ids); non-integers dropped."""
+    ids = [n for n in names if re.fullmatch(r"-?\d+", n)]
+    return sorted(n for n in ids if int(n) >= 0) + sorted((n for n in ids if int(n) < 0), key=lambda n: -int(n))
+
+
+def vehicles_to_boxes(path: Path, vehicles: dict | None, lidar_pose: np.ndarray
+                      ) -> tuple[np.ndarray, np.ndarray, list[str]]:
+    """OPV2V ``vehicles`` (CARLA world) -> (M, 7) boxes in the LiDAR frame of ``lidar_pose``, ids, classes."""
+    if not vehicles:
+        return np.zeros((0, 7)), np.zeros((0,), dtype=np.int64), []
+    if not isinstance(vehicles, dict):
+        raise DataFormatError(path, f"'vehicles' must be a mapping id -> vehicle, got {type(vehicles).__name__}")
+    ids, rows, classes = [], [], []
+    for vid, veh in vehicles.items():
+        where = f"vehicles[{vid}]"
+        try:
+            ids.append(int(vid))
+        except (TypeError, ValueError):
+            raise DataFormatError(path, f"vehicle id {vid!r} is not an integer") from None
+        rows.append(np.concatenate([finite_array(path, require_key(path, veh, k, where), (3,), f"{where}.{k}")
+                                    for k in ("location", "center", "angle", "extent")]))
+        cls = veh.get("type", "Car")
+        classes.append(cls if cls in VEHICLE_CLASSES else "Car")
+    v = np.stack(rows)
+    if (v[:, 9:12] < 0).any():
+        raise DataFormatError(path, "a vehicle has a negative extent")
+    centre_world = (v[:, 0:3] + v[:, 3:6]) * np.array([1.0, -1.0, 1.0])  # CARLA -> right-handed
+    roll_yaw_pitch = np.radians(v[:, 6:9])
+    cy, sy = np.cos(roll_yaw_pitch[:, 1]), np.sin(roll_yaw_pitch[:, 1])
+    cp, sp = np.cos(roll_yaw_pitch[:, 2]), np.sin(roll_yaw_pitch[:, 2])
+    heading_world = np.stack([cp * cy, -cp * sy, sp], axis=1)  # box x axis, right-handed world
+    world_to_lidar = np.linalg.inv(lidar_pose)
+    centre = transform_points(centre_world, world_to_lidar)
+    heading = heading_world @ world_to_lidar[:3, :3].T
+    boxes = np.concatenate([centre, 2.0 * v[:, 9:12], np.arctan2(heading[:, 1], heading[:, 0])[:, None]], axis=1)
+    return boxes, np.asarray(ids, dtype=np.int64), classes
+
+
+def boxes_to_vehicles(boxes: np.ndarray, ids: np.ndarray, classes: list[str], lidar_pose: np.ndarray,
+                      speeds: dict[int, float] | None = None) -> dict[int, dict]:
+    """Inverse of :func:`vehicles_to_boxes`: boxes in the LiDAR frame -> OPV2V ``vehicles`` (CARLA world)."""
+    b = np.asarray(boxes, dtype=np.float64).reshape(-1, 7)
+    centre = transform_points(b[:, :3], lidar_pose)
+    heading = np.stack([np.cos(b[:, 6]), np.sin(b[:, 6]), np.zeros(len(b))], axis=1) @ lidar_pose[:3, :3].T
+    heading /= np.linalg.norm(heading, axis=1, keepdims=True)
+    yaw = np.degrees(np.arctan2(-heading[:, 1], heading[:, 0]))
+    pitch = np.degrees(np.arcsin(np.clip(heading[:, 2], -1.0, 1.0)))
+    out = {}
+    for k in range(len(b)):
+        h = b[k, 5]
+        out[int(ids[k])] = {
+            "location": [float(centre[k, 0]), float(-centre[k, 1]), float(centre[k, 2] - 0.5 * h)],
+            "center": [0.0, 0.0, float(0.5 * h)],
+            "angle": [0.0, float(yaw[k]), float(pitch[k])],
+            "extent": [float(0.5 * b[k, 3]), float(0.5 * b[k, 4]), float(0.5 * h)],
+            "speed": float((speeds or {}).get(int(ids[k]), 0.0)),
+            "type": classes[k] if k < len(classes) else "Car",
+        }
+    return out
+
+
+class OPV2VReader:
+    """Reads an OPV2V / V2XSet folder into typed frames (see the module docstring for every convention).
+
+    Args:
+        root: dataset root holding ``train`` / ``validate`` / ``test``.
+        drop_ego_points: drop the returns from the agent's own car (x in [-1.95, 2.95], y in [-1.1, 1.1]);
+            not applied to roadside units, which have no car around their LiDAR.
+    """
+
+    format = "opv2v"
+
+    def __init__(self, root: str | Path, *, drop_ego_points: bool = True) -> None:
+        self.root = Path(root)
+        self.drop_ego_points = drop_ego_points
+        if not self.root.is_dir():
+            raise DataFormatError(self.root, "dataset folder not found")
+
+    # ------------------------------------------------------------------------------------------- listing
+    def splits(self) -> list[str]:
+        return [s for s in SPLITS if (self.root / s).is_dir()]
+
+    def scenarios(self, split: str) -> list[str]:
+        return sorted(p.name for p in (self.root / split).iterdir() if p.is_dir())
+
+    def agent_ids(self, split: str, scenario: str) -> list[int]:
+        folder = self.root / split / scenario
+        return [int(n) for n in sort_agent_folders([p.name for p in folder.iterdir() if p.is_dir()])]
+
+    def agent_timestamps(self, split: str, scenario: str, agent_id: int) -> list[int]:
+        folder = self.root / split / scenario / str(agent_id)
+        return sorted(int(p.stem) for p in folder.iterdir() if _is_frame_yaml(p))
+
+    def index(self) -> DatasetIndex:
+        """Every split, scenario and timestamp on disk (timestamps of each scenario's first agent)."""
+        timestamps: dict[str, dict[str, list[int]]] = {}
+        agents: dict[str, list[int]] = {}
+        for split in self.splits():
+            timestamps[split] = {}
+            for scenario in self.scenarios(split):
+                ids = self.agent_ids(split, scenario)
+                agents[scenario] = ids
+                timestamps[split][scenario] = self.agent_timestamps(split, scenario, ids[0]) if ids else []
+        return DatasetIndex(root=str(self.root), format=self.format, timestamps=timestamps, agents=agents)
+
+    def frame_path(self, split: str, scenario: str, agent_id: int, timestamp: int, suffix: str) -> Path:
+        """Path of one agent's file at one timestamp, e.g. suffix ``.yaml``, ``.pcd``, ``_camera0.png``."""
+        return self.root / split / scenario / str(agent_id) / f"{timestamp:06d}{suffix}"
+
+    # ------------------------------------------------------------------------------------------- loading
+    def load(self, split: str, scenario: str, timestamp: int, *, load_points: bool = True,
+             load_images: bool = True) -> ScenarioFrame:
+        """All agents of a scenario that have ``timestamp``, in dataset order."""
+        folder = self.root / split / scenario
+        if not folder.is_dir():
+            raise DataFormatError(folder, "scenario folder not found")
+        agents = {}
+        for aid in self.agent_ids(split, scenario):
+            if self.frame_path(split, scenario, aid, timestamp, ".yaml").is_file():
+                agents[aid] = self.load_agent(split, scenario, aid, timestamp, load_points=load_points,
+                                              load_images=load_images)
+        if not agents:
+            raise DataFormatError(folder, f"no agent has frame {timestamp:06d}")
+        return ScenarioFrame(scenario=scenario, timestamp=int(timestamp), agents=agents, split=split)
+
+    def load_agent(self, split: str, scenario: str, agent_id: int, timestamp: int, *, load_points: bool = True,
+                   load_images: bool = True) -> AgentFrame:
+        """One agent's frame; the PCD and camera files are optional (missing sensor -> None)."""
+        ypath = self.frame_path(split, scenario, agent_id, timestamp, ".yaml")
+        meta = read_yaml(ypath)
+        lidar6 = finite_array(ypath, require_key(ypath, meta, "lidar_pose"), (6,), "lidar_pose")
+        lidar_pose = carla_to_matrix(lidar6)
+        vehicle_pose = None
+        if meta.get("true_ego_pos") is not None:
+            vehicle_pose = carla_to_matrix(finite_array(ypath, meta["true_ego_pos"], (6,), "true_ego_pos"))
+        speed = float(finite_array(ypath, meta.get("ego_speed", 0.0), (1,), "ego_speed")[0])
+        boxes, ids, classes = vehicles_to_boxes(ypath, meta.get("vehicles"), lidar_pose)
+        is_rsu = agent_id < 0
+
+        points = None
+        pcd = self.frame_path(split, scenario, agent_id, timestamp, ".pcd")
+        if load_points and pcd.is_file():
+            points = read_pcd(pcd)
+            points[:, 1] = -points[:, 1]
+            if self.drop_ego_points and not is_rsu:
+                x0, x1, y0, y1 = EGO_CAR_BOX
+                on_car = (points[:, 0] >= x0) & (points[:, 0] <= x1) & (points[:, 1] >= y0) & (points[:, 1] <= y1)
+                points = points[~on_car]
+
+        cameras = None
+        if load_images:
+            cameras = [cam for i in self.camera_indices(meta)
+                       if (cam := self._load_camera(split, scenario, agent_id, timestamp, i, meta, lidar_pose))]
+            cameras = cameras or None
+        return AgentFrame(agent_id=int(agent_id), lidar_pose=lidar_pose, points=points, cameras=cameras,
+                          boxes=boxes, box_ids=ids, box_classes=classes, is_infrastructure=is_rsu,
+                          vehicle_pose=vehicle_pose, speed=0.0 if is_rsu else speed)
+
+    @staticmethod
+    def camera_indices(meta: dict) -> list[int]:
+        """Camera numbers with a ``camera{i}`` entry in a frame YAML, ascending."""
+        return sorted(int(m.group(1)) for k in meta if isinstance(k, str) and (m := _CAMERA_KEY.match(k)))
+
+    def _load_camera(self, split: str, scenario: str, agent_id: int, timestamp: int, i: int, meta: dict,
+                     lidar_pose: np.ndarray) -> CameraView | None:
+        image_path = self.frame_path(split, scenario, agent_id, timestamp, f"_camera{i}.png")
+        if not image_path.is_file():
+            return None  # some scenes lack camera files: the camera is absent
+        ypath = self.frame_path(split, scenario, agent_id, timestamp, ".yaml")
+        calib = meta[f"camera{i}"]
+        key = f"camera{i}"
+        intrinsic = finite_array(ypath, require_key(ypath, calib, "intrinsic", key), (3, 3), f"{key}.intrinsic")
+        if intrinsic[0, 0] <= 0 or intrinsic[1, 1] <= 0:
+            raise DataFormatError(ypath, f"{key}.intrinsic has a non-positive focal length")
+        if calib.get("cords") is not None:
+            cam_world = carla_to_matrix(finite_array(ypath, calib["cords"], (6,), f"{key}.cords"))
+            cam_to_lidar = np.linalg.inv(lidar_pose) @ cam_world @ CV_TO_BODY
+        elif calib.get("extrinsic") is not None:
+            lidar_to_ue4 = finite_array(ypath, calib["extrinsic"], (4, 4), f"{key}.extrinsic")
+            cam_to_lidar = _FLIP_Y @ np.linalg.inv(lidar_to_ue4) @ CV_TO_UE4
+        else:
+            raise DataFormatError(ypath, f"{key} has neither 'cords' nor 'extrinsic'")
+        depth_path = self.frame_path(split, scenario, agent_id, timestamp, f"_camera{i}_depth.png")
+        image = read_image(image_path)
+        depth = read_depth_png(depth_path) if depth_path.is_file() else None
+        if depth is not None and depth.shape != image.shape[:2]:
+            raise DataFormatError(depth_path, f"depth map {depth.shape} does not match image {image.shape[:2]}")
+        return CameraView(name=key, image=image, intrinsic=intrinsic, cam_to_lidar=cam_to_lidar, depth=depth)
+
+
+class OPV2VWriter:
+    """Writes typed frames in the OPV2V layout, readable by OpenCOOD-style loaders and by :class:`OPV2VReader`.
+
+    Args:
+        root: dataset root; frames go to ``<root>/<frame.split>/<frame.scenario>/<agent_id>/``.
+        pcd_encoding: ``ascii`` (OPV2V's own) or ``binary`` (smaller, faster).
+        intensity_field: ``rgb`` (Open3D / OPV2V: intensity in the red channel) or ``intensity``.
+
+    Roadside units must have negative ids (the format knows them only by that). An agent without LiDAR gets no
+    PCD, one without cameras no PNGs and no ``camera{i}`` keys. The YAML is written last, so a frame whose
+    writing was interrupted is not listed by the reader.
+    """
+
+    def __init__(self, root: str | Path, *, pcd_encoding: str = "ascii", intensity_field: str = "rgb") -> None:
+        if pcd_encoding not in ("ascii", "binary"):
+            raise ValueError(f"pcd_encoding must be 'ascii' or 'binary', got {pcd_encoding!r}")
+        if intensity_field not in ("rgb", "intensity"):
+            raise ValueError(f"intensity_field must be 'rgb' or 'intensity', got {intensity_field!r}")
+        self.root = Path(root)
+        self.pcd_encoding = pcd_encoding
+        self.intensity_field = intensity_field
+
+    def write_protocol(self, split: str, scenario: str, data: dict) -> None:
+        """Write ``<root>/<split>/<scenario>/data_protocol.yaml`` (simulator settings; no loader reads it)."""
+        write_yaml(self.root / split / scenario / "data_protocol.yaml", data)
+
+    def write_frame(self, frame: ScenarioFrame) -> None:
+        """Write every agent of ``frame``: PCD, camera PNGs (+ depth PNGs), then the YAML."""
+        if frame.split not in SPLITS:
+            raise ValueError(f"OPV2V split must be one of {SPLITS}, got {frame.split!r}")
+        for agent in frame.agents.values():
+            self._write_agent(frame, agent)
+
+    def _write_agent(self, frame: ScenarioFrame, agent: AgentFrame) -> None:
+        if agent.is_infrastructure != (agent.agent_id < 0):
+            raise ValueError(f"agent {agent.agent_id}: OPV2V marks roadside units by a negative id, and only them")
+        folder = self.root / frame.split / frame.scenario / str(agent.agent_id)
+        stem = f"{frame.timestamp:06d}"
+        pose = np.asarray(agent.lidar_pose, dtype=np.float64)
+        if agent.points is not None:
+            pts = np.array(agent.points, dtype=np.float32)[:, :4]
+            pts[:, 1] = -pts[:, 1]
+            write_pcd(folder / f"{stem}.pcd", pts, encoding=self.pcd_encoding, intensity_field=self.intensity_field)
+        lidar6 = matrix_to_carla(pose)
+        ego6 = matrix_to_carla(agent.vehicle_pose) if agent.vehicle_pose is not None else lidar6
+        meta: dict = {"lidar_pose": lidar6.tolist(), "true_ego_pos": ego6.tolist(),
+                      "predicted_ego_pos": ego6.tolist(), "ego_speed": float(agent.speed), "plan_trajectory": []}
+        used: set[int] = set()
+        for k, cam in enumerate(agent.cameras or []):
+            m = _CAMERA_KEY.match(cam.name)
+            i = int(m.group(1)) if m else k
+            if i in used:
+                raise ValueError(f"agent {agent.agent_id}: two cameras map to camera{i}")
+            used.add(i)
+            write_image(folder / f"{stem}_camera{i}.png", cam.image)
+            if cam.depth is not None:
+                write_depth_png(folder / f"{stem}_camera{i}_depth.png", cam.depth)
+            cam_world = pose @ np.asarray(cam.cam_to_lidar, dtype=np.float64) @ np.linalg.inv(CV_TO_BODY)
+            cords = matrix_to_carla(cam_world)
+            extrinsic = np.linalg.inv(carla_matrix(cords)) @ carla_matrix(lidar6)
+            meta[f"camera{i}"] = {"cords": cords.tolist(), "intrinsic": np.asarray(cam.intrinsic).tolist(),
+                                  "extrinsic": extrinsic.tolist()}
+        meta["vehicles"] = boxes_to_vehicles(agent.boxes, agent.box_ids, agent.box_classes, pose)
+        write_yaml(folder / f"{stem}.yaml", meta)
