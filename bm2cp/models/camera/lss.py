@@ -1,0 +1,199 @@
+"""Lift-Splat camera encoder of BM2CP with cooperative depth, for any number of cameras per agent.
+
+Per valid camera: the :class:`ImageEncoder` gives depth logits (D bins) and C-channel features at stride ``s``;
+the depth distribution is the softmax of the logits, except at feature pixels with a projected LiDAR depth
+(:class:`CooperativeDepth`), where it is replaced by a one-hot at the projected bin (the paper's "no extra
+operation is required" for projected pixels: the LiDAR depth is taken as certain). Each (pixel, bin) is lifted
+to the 3-D point at the bin's centre depth on the pixel's ray (:mod:`frustum`), its feature is
+``p(bin) * feature(pixel)``, and the points are summed per BEV cell of their agent's grid in that agent's own
+LiDAR frame (:mod:`splat`); the single camera Z cell spans ``z_range``.
+
+Occupancy (what makes a cell a "camera voxel" for the modal fusion): a cell is occupied when the depth
+probability mass splatted into it exceeds ``occupancy_eps``; with a one-hot depth, only the projected bin's cell
+receives mass. Invalid cameras (``CameraBatch.valid`` False) are not encoded at all.
+
+Depth loss (absent from the authors' release): cross entropy of the predicted logits against the target bins of
+:class:`CooperativeDepthResult` on the pixels that have one, averaged over them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import torch
+import torch.nn.functional as F
+
+from bm2cp.data.sample import Batch
+from bm2cp.models.camera.depth_bins import BinMode, DepthBins
+from bm2cp.models.camera.frustum import frustum_points
+from bm2cp.models.camera.image_encoder import ImageEncoder
+from bm2cp.models.camera.splat import BEVGrid, splat_to_bev
+from bm2cp.models.comm.message import Message
+from bm2cp.models.depth.cooperative import CooperativeDepth, DepthMode, ShareWith
+from bm2cp.models.parts import BEVGridSpec, CameraEncoder, CameraFeatures
+
+
+@dataclass
+class BM2CPCameraFeatures(CameraFeatures):
+    """:class:`CameraFeatures` plus the cooperative-depth products.
+
+    Attributes:
+        depth_source: optional (A_tot, N_cam, h, w) int8 per-pixel source (0 predicted, 1 own, 2 nearby).
+        depth_loss: scalar depth classification loss (0 with the graph kept when no pixel has a target).
+        depth_messages: per sample, the depth messages exchanged inside it.
+    """
+
+    depth_source: torch.Tensor | None = None
+    depth_loss: torch.Tensor | None = None
+    depth_messages: list[list[Message]] = field(default_factory=list)
+
+
+class LiftSplatEncoder(CameraEncoder):
+    """Images (+ own / nearby LiDAR for depth) -> camera BEV per agent on ``grid``.
+
+    Args:
+        grid: the BEV grid (must equal the LiDAR encoder's); only its x / y extent and cell size are used.
+        out_channels: camera BEV channels (equal to the LiDAR channels for the modal fusion).
+        num_bins, d_min, d_max, bin_mode: depth discretisation (field: 48 LID bins over [2, 50] m on OPV2V).
+        widths, blocks_per_stage, head_channels: image encoder size (stride ``2 ** len(widths)``).
+        z_range: z extent of the single camera Z cell in the agent's LiDAR frame.
+        depth_mode, share_depth_with: cooperative depth settings (:class:`CooperativeDepth`).
+        occupancy_eps: depth mass above which a cell counts as sensed by the camera.
+    """
+
+    def __init__(
+        self,
+        *,
+        grid: BEVGridSpec,
+        out_channels: int,
+        num_bins: int = 48,
+        d_min: float = 2.0,
+        d_max: float = 50.0,
+        bin_mode: BinMode = "LID",
+        widths: tuple[int, ...] = (32, 64, 96),
+        blocks_per_stage: int = 1,
+        head_channels: int = 64,
+        z_range: tuple[float, float] = (-10.0, 10.0),
+        depth_mode: DepthMode = "all",
+        share_depth_with: ShareWith = "all",
+        occupancy_eps: float = 1e-2,
+    ) -> None:
+        super().__init__()
+        self.grid = grid
+        self.out_channels = out_channels
+        self.bins = DepthBins(d_min=d_min, d_max=d_max, num_bins=num_bins, mode=bin_mode)
+        self.encoder = ImageEncoder(
+            widths=tuple(widths), blocks_per_stage=blocks_per_stage, head_channels=head_channels,
+            num_bins=num_bins, out_channels=out_channels,
+        )
+        self.depth = CooperativeDepth(bins=self.bins, mode=depth_mode, share_with=share_depth_with)
+        self.z_range = (float(z_range[0]), float(z_range[1]))
+        self.occupancy_eps = float(occupancy_eps)
+        self._bev = BEVGrid.from_range(grid.pc_range, grid.voxel_size[0], grid.voxel_size[1])
+
+    def _empty(self, batch: Batch) -> BM2CPCameraFeatures:
+        a_tot = int(batch.has_camera.shape[0])
+        ny, nx = self.grid.shape
+        device = batch.to_ego.device
+        return BM2CPCameraFeatures(
+            bev=torch.zeros(a_tot, self.out_channels, ny, nx, device=device),
+            grid=self.grid,
+            valid=torch.zeros(a_tot, dtype=torch.bool, device=device),
+            occupancy=torch.zeros(a_tot, 1, ny, nx, device=device),
+            depth_bins=self.bins.edges,
+            depth_loss=torch.zeros((), device=device),
+            depth_messages=[[] for _ in range(batch.batch_size)],
+        )
+
+    def forward(self, batch: Batch) -> BM2CPCameraFeatures:
+        cams = batch.cameras
+        if cams is None:
+            return self._empty(batch)
+        valid = cams.valid & batch.has_camera.to(cams.valid.device)[:, None]
+        if not bool(valid.any()):
+            return self._empty(batch)
+        a_tot, n_cam, _, height, width = cams.images.shape
+        h, w = self.encoder.feature_size(height, width)
+        stride = self.encoder.stride
+        sel = torch.nonzero(valid.reshape(-1), as_tuple=False).reshape(-1)  # valid cameras, flat (a * N_cam + n)
+        out = self.encoder(cams.images.reshape(a_tot * n_cam, 3, height, width).index_select(0, sel))
+        logits, feats = out.depth_logits, out.features  # (M, D, h, w), (M, C, h, w)
+
+        coop = self.depth(
+            points=batch.points, has_lidar=batch.has_lidar, to_ego=batch.to_ego, record_len=batch.record_len,
+            intrinsics=cams.intrinsics, cam_to_lidar=cams.cam_to_lidar, cam_valid=valid,
+            image_size=(height, width), feature_size=(h, w), stride=stride,
+        )
+        proj = coop.bins.reshape(a_tot * n_cam, h, w).index_select(0, sel)  # (M, h, w)
+        target = coop.target.reshape(a_tot * n_cam, h, w).index_select(0, sel)
+
+        prob = torch.softmax(logits, dim=1)
+        one_hot = F.one_hot(proj.clamp(min=0), self.bins.num_bins).permute(0, 3, 1, 2).to(prob.dtype)
+        prob = torch.where((proj >= 0)[:, None], one_hot, prob)
+
+        bev, mass = self._lift_splat(
+            prob=prob, feats=feats, intrinsics=cams.intrinsics.reshape(-1, 3, 3).index_select(0, sel),
+            cam_to_lidar=cams.cam_to_lidar.reshape(-1, 4, 4).index_select(0, sel),
+            agent=torch.div(sel, n_cam, rounding_mode="floor"), num_agents=a_tot, stride=stride,
+        )
+        full_logits = logits.new_zeros(a_tot * n_cam, *logits.shape[1:]).index_copy(0, sel, logits)
+        return BM2CPCameraFeatures(
+            bev=bev,
+            grid=self.grid,
+            valid=valid.any(dim=1),
+            occupancy=(mass > self.occupancy_eps).to(bev.dtype),
+            depth_logits=full_logits.view(a_tot, n_cam, *logits.shape[1:]),
+            depth_bins=self.bins.edges,
+            depth_source=coop.source,
+            depth_loss=self.depth_loss(logits, target),
+            depth_messages=coop.messages,
+        )
+
+    def _lift_splat(
+        self,
+        *,
+        prob: torch.Tensor,
+        feats: torch.Tensor,
+        intrinsics: torch.Tensor,
+        cam_to_lidar: torch.Tensor,
+        agent: torch.Tensor,
+        num_agents: int,
+        stride: int,
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        """prob (M, D, h, w), feats (M, C, h, w) -> BEV (A, C, ny, nx) and depth mass (A, 1, ny, nx)."""
+        m, d, h, w = prob.shape
+        c = feats.shape[1]
+        pts = frustum_points(
+            intrinsics=intrinsics.float(), cam_to_lidar=cam_to_lidar.float(), depths=self.bins.centers,
+            h=h, w=w, stride=stride,
+        ).reshape(-1, 3)  # (M * D * h * w, 3), geometry needs no gradient
+        grid = self._bev
+        ix = torch.floor((pts[:, 0] - grid.x_min) / grid.vx)
+        iy = torch.floor((pts[:, 1] - grid.y_min) / grid.vy)
+        keep = (ix >= 0) & (ix < grid.nx) & (iy >= 0) & (iy < grid.ny)
+        keep &= (pts[:, 2] >= self.z_range[0]) & (pts[:, 2] < self.z_range[1])
+        kept = torch.nonzero(keep, as_tuple=False).reshape(-1)
+        # Only kept frustum points are materialised as (P, C) features; pixel of point = (cam, row, col).
+        cam_of = torch.div(kept, d * h * w, rounding_mode="floor")
+        pix_of = cam_of * (h * w) + kept % (h * w)
+        p = prob.reshape(-1).index_select(0, kept)  # flat (cam, bin, row, col) order matches pts
+        f = feats.permute(0, 2, 3, 1).reshape(m * h * w, c).index_select(0, pix_of)
+        group = agent.index_select(0, cam_of)
+        pts_k = pts.index_select(0, kept)
+        bev = splat_to_bev(
+            points=pts_k, features=f * p[:, None], group=group, num_groups=num_agents, grid=grid,
+            z_range=self.z_range,
+        )
+        mass = splat_to_bev(
+            points=pts_k, features=p.detach()[:, None], group=group, num_groups=num_agents, grid=grid,
+            z_range=self.z_range,
+        )
+        return bev, mass
+
+    def depth_loss(self, logits: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+        """Mean cross entropy of logits (M, D, h, w) on pixels with target (M, h, w) >= 0 (0 when none)."""
+        has = target >= 0
+        if not bool(has.any()):
+            return logits.sum() * 0.0
+        flat = logits.permute(0, 2, 3, 1)[has]
+        return F.cross_entropy(flat, target[has])

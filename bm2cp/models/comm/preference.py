@@ -1,0 +1,96 @@
+"""BM2CP modality-guided communication (paper Sec. 3.4): preference map, confidence mask, sparse messages.
+
+1. *Preference map* ``T``: each BEV cell gets the threshold of its preferred voxel category
+   (hybrid > LiDAR > camera > normal, :mod:`bm2cp.models.fusion.modal_categories`): 0 for hybrid cells (always
+   sent: ``sigmoid > 0``), 0.5 for the others (configurable per category). An agent without any hybrid cell
+   (a missing camera or LiDAR, or no overlap) uses ``no_hybrid_threshold`` (0.5) uniformly (paper appendix B.3).
+2. *Importance*: the sigmoid classification confidence of the agent's own BEV (the detection head applied per
+   agent, max over anchors), given by the detector as ``confidence``.
+3. *Binary mask* ``M = importance > T``; a collaborator sends only the masked cells, as an explicit sparse
+   ``"bev"`` :class:`Message` (cell indices ``iy * nx + ix`` and their (K, C) features in its own frame, with its
+   shared sender -> ego transform). The ego uses its whole map and sends nothing to itself.
+
+The mask is a hard selection in training and testing alike (the release's "even agents send everything" left over
+from Where2comm is not reproduced); gradients flow through the sent values, not the selection.
+"""
+
+from __future__ import annotations
+
+import torch
+
+from bm2cp.models.comm.message import pack_bev
+from bm2cp.models.parts import AgentFeatures, CellModality, CommOutput, Communication, sample_offsets
+
+
+class PreferenceCommunication(Communication):
+    """Send the cells whose confidence exceeds their modality's preference threshold.
+
+    Args:
+        hybrid_threshold, lidar_threshold, camera_threshold, normal_threshold: per-category thresholds.
+        no_hybrid_threshold: uniform threshold of an agent with no hybrid cell.
+    """
+
+    needs_confidence = True
+
+    def __init__(
+        self,
+        *,
+        hybrid_threshold: float = 0.0,
+        lidar_threshold: float = 0.5,
+        camera_threshold: float = 0.5,
+        normal_threshold: float = 0.5,
+        no_hybrid_threshold: float = 0.5,
+    ) -> None:
+        super().__init__()
+        by_category = {
+            CellModality.NORMAL: normal_threshold,
+            CellModality.CAMERA: camera_threshold,
+            CellModality.LIDAR: lidar_threshold,
+            CellModality.HYBRID: hybrid_threshold,
+        }
+        table = torch.tensor([float(by_category[c]) for c in sorted(CellModality)], dtype=torch.float32)
+        self.register_buffer("table", table, persistent=False)
+        self.no_hybrid_threshold = float(no_hybrid_threshold)
+
+    def preference_map(self, modality: torch.Tensor | None, shape: tuple[int, ...], device: torch.device) -> torch.Tensor:
+        """(A, 1, ny, nx) thresholds from the cells' preferred categories (``modality``, int64, same shape).
+
+        Without modality information every cell is treated as an agent without hybrid cells.
+        """
+        if modality is None:
+            return torch.full(shape, self.no_hybrid_threshold, device=device)
+        thr = self.table.to(device)[modality.long()]
+        has_hybrid = (modality == int(CellModality.HYBRID)).flatten(1).any(dim=1)
+        return torch.where(has_hybrid.view(-1, 1, 1, 1), thr, torch.full_like(thr, self.no_hybrid_threshold))
+
+    def forward(
+        self,
+        features: AgentFeatures,
+        *,
+        record_len: torch.Tensor,
+        to_ego: torch.Tensor,
+        confidence: torch.Tensor | None,
+    ) -> CommOutput:
+        if confidence is None:
+            raise ValueError("BM2CP communication needs the per-agent confidence map (needs_confidence=True)")
+        bev = features.bev
+        a, _, ny, nx = bev.shape
+        if tuple(confidence.shape) != (a, 1, ny, nx):
+            raise ValueError(f"confidence {tuple(confidence.shape)} does not match features {(a, 1, ny, nx)}")
+        modality = features.modality
+        if modality is not None and tuple(modality.shape) != (a, 1, ny, nx):
+            raise ValueError(f"modality {tuple(modality.shape)} does not match features {(a, 1, ny, nx)}")
+        thresholds = self.preference_map(modality, (a, 1, ny, nx), bev.device)
+        mask = (confidence.detach() > thresholds) & features.valid.view(-1, 1, 1, 1)
+        egos = sample_offsets(record_len)
+        mask[egos] = True
+        messages = []
+        counts = [int(n) for n in record_len.tolist()]
+        for start, n in zip(egos, counts):
+            messages.append(
+                [
+                    pack_bev(sender=j - start, receiver=0, features=bev[j], mask=mask[j], transform=to_ego[j])
+                    for j in range(start + 1, start + n)
+                ]
+            )
+        return CommOutput(mask=mask.to(bev.dtype), messages=messages)

@@ -1,0 +1,114 @@
+"""BM2CP modal fusion of LiDAR and camera BEV features per agent (paper Sec. 3.3, Table 3a).
+
+Cells (= voxels: pillars and the single camera Z cell give one Z layer) are categorised by which sensor
+sensed them (:mod:`modal_categories`), from the encoders' occupancies of *valid* agents only.
+
+- ``biased`` (BM2CP, LiDAR-guided): hybrid ``v~_H = Conv([ReLU(Conv(v_L)) * v_C, v_L])`` (1x1 convolutions: the
+  paper fuses "cells from the same position"); camera-only ``A * v_C`` with the LiDAR-guided
+  :class:`CameraVoxelFilter`; LiDAR-only and normal cells: identity.
+- ``equal`` (the ablation's symmetric fusion, our reading): hybrid ``Conv([v_L, v_C])`` with no LiDAR gating,
+  camera-only cells unfiltered, LiDAR-only identity.
+- ``none`` (no modal fusion, our reading of "No"): ``v_L + v_C`` in every cell.
+
+Missing sensors need no special path: an agent without camera has no camera / hybrid cells (its LiDAR cells pass
+by identity), one without LiDAR has only camera and normal cells, which pass unfiltered (no LiDAR tokens).
+The output's ``modality`` holds every cell's category for the preference map.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import torch
+from torch import nn
+
+from bm2cp.models.fusion.modal_categories import voxel_categories
+from bm2cp.models.fusion.modal_filter import CameraVoxelFilter
+from bm2cp.models.parts import AgentFeatures, CameraFeatures, CellModality, ModalFusion
+
+ModalStrategy = Literal["biased", "equal", "none"]
+
+
+def _zeros_like_other(other: AgentFeatures, channels: int) -> AgentFeatures:
+    a, _, ny, nx = other.bev.shape
+    return AgentFeatures(
+        bev=other.bev.new_zeros(a, channels, ny, nx),
+        grid=other.grid,
+        valid=torch.zeros_like(other.valid),
+        occupancy=other.occupancy.new_zeros(a, 1, ny, nx),
+    )
+
+
+class BM2CPModalFusion(ModalFusion):
+    """LiDAR + camera BEV (same grid, same channels) -> fused BEV with per-cell modality.
+
+    Args:
+        channels: channels of both inputs and of the output.
+        strategy: ``"biased"`` / ``"equal"`` / ``"none"``.
+        num_heads, token_grid, filter_threshold: camera filter settings (``biased`` only).
+    """
+
+    def __init__(
+        self,
+        *,
+        channels: int,
+        strategy: ModalStrategy = "biased",
+        num_heads: int = 4,
+        token_grid: tuple[int, int] = (8, 16),
+        filter_threshold: float = 0.5,
+    ) -> None:
+        super().__init__()
+        if strategy not in ("biased", "equal", "none"):
+            raise ValueError(f"modal fusion strategy must be 'biased', 'equal' or 'none', got {strategy!r}")
+        self.out_channels = channels
+        self.strategy = strategy
+        if strategy == "biased":
+            self.gate = nn.Conv2d(channels, channels, 1)
+            self.hybrid = nn.Conv2d(2 * channels, channels, 1)
+            self.filter = CameraVoxelFilter(
+                channels=channels, num_heads=num_heads, token_grid=token_grid, threshold=filter_threshold
+            )
+        elif strategy == "equal":
+            self.hybrid = nn.Conv2d(2 * channels, channels, 1)
+
+    def forward(self, lidar: AgentFeatures | None, camera: CameraFeatures | None) -> AgentFeatures:
+        if lidar is None and camera is None:
+            raise ValueError("modal fusion needs at least one of the LiDAR and camera features")
+        if lidar is None:
+            lidar = _zeros_like_other(camera, self.out_channels)
+        if camera is None:
+            camera = _zeros_like_other(lidar, self.out_channels)
+        for name, f in (("LiDAR", lidar), ("camera", camera)):
+            if f.channels != self.out_channels:
+                raise ValueError(f"{name} features have {f.channels} channels, modal fusion expects {self.out_channels}")
+        if lidar.bev.shape[-2:] != camera.bev.shape[-2:]:
+            raise ValueError(f"LiDAR grid {tuple(lidar.bev.shape[-2:])} != camera grid {tuple(camera.bev.shape[-2:])}")
+        occ_l = (lidar.occupancy > 0) & lidar.valid.view(-1, 1, 1, 1)
+        occ_c = (camera.occupancy > 0) & camera.valid.view(-1, 1, 1, 1)
+        cat = voxel_categories(occ_l, occ_c)  # (A, 1, ny, nx)
+        v_l = lidar.bev * occ_l.to(lidar.bev.dtype)
+        v_c = camera.bev * occ_c.to(camera.bev.dtype)
+        fused = self._fuse(v_l, v_c, occ_l, cat)
+        return AgentFeatures(
+            bev=fused,
+            grid=lidar.grid,
+            valid=lidar.valid | camera.valid,
+            occupancy=torch.maximum(occ_l, occ_c).to(fused.dtype),
+            modality=cat,
+        )
+
+    def _fuse(self, v_l: torch.Tensor, v_c: torch.Tensor, occ_l: torch.Tensor, cat: torch.Tensor) -> torch.Tensor:
+        if self.strategy == "none":
+            return v_l + v_c
+        hybrid = cat == int(CellModality.HYBRID)
+        cam_only = cat == int(CellModality.CAMERA)
+        lidar_only = cat == int(CellModality.LIDAR)
+        if self.strategy == "biased":
+            fused_h = self.hybrid(torch.cat([torch.relu(self.gate(v_l)) * v_c, v_l], dim=1))
+            _, mask = self.filter(lidar=v_l, lidar_occupied=occ_l, camera=v_c, camera_only=cam_only)
+            fused_c = mask * v_c
+        else:
+            fused_h = self.hybrid(torch.cat([v_l, v_c], dim=1))
+            fused_c = v_c
+        h, c, l = (m.to(v_l.dtype) for m in (hybrid, cam_only, lidar_only))
+        return h * fused_h + c * fused_c + l * v_l  # normal cells stay 0
