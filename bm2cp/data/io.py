@@ -229,11 +229,12 @@ def read_pcd(path: str | Path) -> np.ndarray:
 
 
 def write_pcd(path: str | Path, points: np.ndarray, *, encoding: str = "ascii",
-              intensity_field: str = "intensity") -> None:
+              intensity_field: str = "intensity", intensity_scale: float = 1.0) -> None:
     """Write (N, >=4) points ``x, y, z, intensity`` (intensity in [0, 1]) as a PCD file, atomically.
 
     ``encoding``: ``ascii`` (what Open3D writes for OPV2V) or ``binary``. ``intensity_field``: ``intensity``
-    (float32) or ``rgb`` (Open3D's packed float colour with the intensity in every channel, R = round(255 i)).
+    (float32 ``intensity * intensity_scale``; DAIR-V2X stores 8-bit reflectivity, i.e. scale 256) or ``rgb``
+    (Open3D's packed float colour with the intensity in every channel, R = round(255 i)).
     """
     path = Path(path)
     pts = np.asarray(points)
@@ -251,7 +252,7 @@ def write_pcd(path: str | Path, points: np.ndarray, *, encoding: str = "ascii",
         c = np.round(inten * 255.0).astype(np.uint32)
         rec["rgb"] = ((c << 16) | (c << 8) | c).view(np.float32)
     else:
-        rec["intensity"] = inten
+        rec["intensity"] = inten * float(intensity_scale)
     header = ("# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\n"
               f"FIELDS x y z {intensity_field}\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\n"
               f"WIDTH {n}\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS {n}\nDATA {encoding}\n")

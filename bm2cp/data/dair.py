@@ -1,0 +1,385 @@
+"""DAIR-V2X-C (cooperative vehicle-infrastructure) reader and writer.
+
+Layout (REFERENCES.md section 2), every path relative to the dataset root::
+
+    cooperative/data_info.json            records: vehicle_/infrastructure_ image_path and pointcloud_path,
+                                          cooperative_label_path, system_error_offset {delta_x, delta_y}
+    cooperative/label_world/<vid>.json    labels in the world frame, ``world_8_points`` (8 corners)
+    vehicle-side/velodyne/<vid>.pcd, image/<vid>.jpg, label/lidar/<vid>.json,
+        calib/{lidar_to_novatel (under "transform"), novatel_to_world, lidar_to_camera, camera_intrinsic}/<vid>.json
+    infrastructure-side/velodyne/<iid>.pcd, image/<iid>.jpg, label/virtuallidar/<iid>.json,
+        calib/{virtuallidar_to_world, virtuallidar_to_camera, camera_intrinsic}/<iid>.json
+    train.json, val.json, test.json       lists of vehicle frame ids (splits train / validate / test)
+
+Conventions chosen here:
+
+- Agents: 0 = vehicle (the ego), 1 = infrastructure; one camera each, named ``front`` (DAIR camera frames are
+  OpenCV's, so ``cam_to_lidar = inv(lidar_to_camera)``). Vehicle pose = novatel_to_world @ lidar_to_novatel;
+  infrastructure pose = virtuallidar_to_world with ``system_error_offset`` added to x and y.
+- Frames: timestamp = vehicle frame id as an int; scenario = the record's ``scenario`` (written by our
+  writer) or else the vehicle frame id, so a real DAIR frame is a scenario of one timestamp.
+- Boxes (default ``labels="cooperative"``): each world label is fitted from its 8 corners in the world frame
+  (``corners_to_boxes``, upright in the world) and expressed in each agent's LiDAR frame; both agents get the
+  same ids, so merging by id gives the cooperative GT. ``labels="single"`` reads each side's own labels
+  (``3d_location``, ``3d_dimensions {h, w, l}``, ``rotation`` = yaw about z in the LiDAR frame). Only the
+  classes Car / Van / Truck / Bus are kept.
+- Ids: a label's ``id`` / ``track_id`` / ``token`` field when present (our writer writes ``id``), else its
+  position in the label file (+ 1,000,000 for infrastructure single-side labels, which describe other
+  objects' numbering).
+- Intensity: DAIR stores 8-bit reflectivity as floats; ``read_pcd`` divides by 256 when the largest value
+  exceeds 1 (see :func:`bm2cp.data.io.normalise_intensity`); the writer stores ``256 * intensity``.
+- Splits: without any split file every frame is listed under ``train``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from bm2cp.data.io import (finite_array, read_image, read_json, read_pcd, require_key, write_image, write_json,
+                           write_pcd)
+from bm2cp.data.types import VEHICLE_CLASSES, AgentFrame, CameraView, DatasetIndex, ScenarioFrame
+from bm2cp.errors import DataFormatError
+from bm2cp.geometry.boxes import boxes_to_corners, corners_to_boxes, transform_boxes
+from bm2cp.geometry.poses import matrix_to_rotation_translation
+
+VEH, INF = "vehicle-side", "infrastructure-side"
+SPLIT_FILES = {"train": "train.json", "validate": "val.json", "test": "test.json"}
+_CLASS_BY_LOWER = {c.lower(): c for c in VEHICLE_CLASSES}
+_INFRA_ID_OFFSET = 1_000_000
+_RECORD_KEYS = ("vehicle_pointcloud_path", "infrastructure_pointcloud_path", "cooperative_label_path")
+
+
+def read_calib(path: Path) -> np.ndarray:
+    """DAIR calibration JSON ``{rotation 3x3, translation 3x1}`` (optionally under ``transform``) -> 4x4."""
+    data = read_json(path)
+    if isinstance(data, dict) and "transform" in data:
+        data = data["transform"]
+    m = np.eye(4)
+    m[:3, :3] = finite_array(path, require_key(path, data, "rotation"), (3, 3), "rotation")
+    m[:3, 3] = finite_array(path, require_key(path, data, "translation"), (3,), "translation")
+    if abs(np.linalg.det(m[:3, :3]) - 1.0) > 1e-2:
+        raise DataFormatError(path, f"rotation is not a rotation matrix (det = {np.linalg.det(m[:3, :3]):.3f})")
+    return m
+
+
+def calib_dict(matrix: np.ndarray) -> dict:
+    rotation, translation = matrix_to_rotation_translation(matrix)
+    return {"rotation": rotation, "translation": translation}
+
+
+def _label_id(obj: dict, position: int, offset: int) -> int:
+    for key in ("id", "track_id", "token"):
+        if obj.get(key) is not None:
+            try:
+                return int(obj[key])
+            except (TypeError, ValueError):
+                # A string token: a stable 60-bit number from its hash keeps equal tokens equal.
+                return int(hashlib.sha1(str(obj[key]).encode()).hexdigest()[:15], 16)
+    return position + offset
+
+
+def _xyz(path: Path, obj: dict, key: str, names: tuple[str, str, str], where: str) -> list[float]:
+    d = require_key(path, obj, key, where)
+    try:
+        vals = [float(require_key(path, d, n, f"{where}.{key}")) for n in names]
+    except (TypeError, ValueError):
+        raise DataFormatError(path, f"{where}.{key} holds a non-number") from None
+    return finite_array(path, vals, (3,), f"{where}.{key}").tolist()
+
+
+def read_labels(path: Path, *, world: bool, id_offset: int = 0) -> tuple[np.ndarray, np.ndarray, list[str]]:
+    """A DAIR label file -> (M, 7) boxes (world frame if ``world`` else the side's LiDAR frame), ids, classes."""
+    data = read_json(path)
+    if not isinstance(data, list):
+        raise DataFormatError(path, f"a label file must hold a list of objects, got {type(data).__name__}")
+    rows, ids, classes, corner_sets, corner_rows = [], [], [], [], []
+    for k, obj in enumerate(data):
+        where = f"object {k}"
+        cls = _CLASS_BY_LOWER.get(str(require_key(path, obj, "type", where)).lower())
+        if cls is None:
+            continue
+        if world and obj.get("world_8_points") is not None:
+            corner_sets.append(finite_array(path, obj["world_8_points"], (8, 3), f"{where}.world_8_points"))
+            corner_rows.append(len(rows))
+            rows.append(np.zeros(7))
+        else:
+            x, y, z = _xyz(path, obj, "3d_location", ("x", "y", "z"), where)
+            l, w, h = _xyz(path, obj, "3d_dimensions", ("l", "w", "h"), where)
+            yaw = finite_array(path, require_key(path, obj, "rotation", where), (1,), f"{where}.rotation")[0]
+            if min(l, w, h) < 0:
+                raise DataFormatError(path, f"{where} has a negative dimension")
+            rows.append(np.array([x, y, z, l, w, h, yaw]))
+        ids.append(_label_id(obj, k, id_offset))
+        classes.append(cls)
+    boxes = np.stack(rows) if rows else np.zeros((0, 7))
+    if corner_sets:
+        boxes[corner_rows] = corners_to_boxes(np.stack(corner_sets))
+    return boxes, np.asarray(ids, dtype=np.int64), classes
+
+
+def _labels_json(boxes: np.ndarray, ids: np.ndarray, classes: list[str], *, world: bool) -> list[dict]:
+    b = np.asarray(boxes, dtype=np.float64).reshape(-1, 7)
+    corners = boxes_to_corners(b) if world else None
+    out = []
+    for k in range(len(b)):
+        obj = {"type": classes[k] if k < len(classes) else "Car",
+               "3d_dimensions": {"h": float(b[k, 5]), "w": float(b[k, 4]), "l": float(b[k, 3])},
+               "3d_location": {"x": float(b[k, 0]), "y": float(b[k, 1]), "z": float(b[k, 2])},
+               "rotation": float(b[k, 6]), "id": int(ids[k])}
+        if world:
+            obj["world_8_points"] = corners[k].tolist()
+        out.append(obj)
+    return out
+
+
+class DAIRReader:
+    """Reads a DAIR-V2X-C folder into typed frames (conventions in the module docstring).
+
+    Args:
+        root: folder holding ``cooperative``, ``vehicle-side``, ``infrastructure-side`` and the split files.
+        labels: ``cooperative`` (world labels for both agents) or ``single`` (each side's own labels).
+
+    Records of ``data_info.json`` that cannot be used are skipped and listed in ``record_problems``.
+    """
+
+    format = "dair"
+
+    def __init__(self, root: str | Path, *, labels: str = "cooperative") -> None:
+        if labels not in ("cooperative", "single"):
+            raise ValueError(f"labels must be 'cooperative' or 'single', got {labels!r}")
+        self.root = Path(root)
+        self.labels = labels
+        info_path = self.root / "cooperative" / "data_info.json"
+        records = read_json(info_path)
+        if not isinstance(records, list):
+            raise DataFormatError(info_path, f"must hold a list of records, got {type(records).__name__}")
+        self.record_problems: list[DataFormatError] = []
+        self._records: dict[int, dict] = {}
+        for k, rec in enumerate(records):
+            try:
+                for key in _RECORD_KEYS:
+                    if not isinstance(require_key(info_path, rec, key, f"record {k}"), str):
+                        raise DataFormatError(info_path, f"record {k}: '{key}' is not a path string")
+                stem = Path(rec["vehicle_pointcloud_path"]).stem
+                if not stem.isdigit():
+                    raise DataFormatError(info_path, f"record {k}: vehicle frame id {stem!r} is not a number")
+                if int(stem) in self._records:
+                    raise DataFormatError(info_path, f"record {k}: vehicle frame {stem} listed twice")
+                self._records[int(stem)] = rec
+            except DataFormatError as exc:
+                self.record_problems.append(exc)
+
+    # ------------------------------------------------------------------------------------------- listing
+    def _split_ids(self) -> dict[str, list[int]]:
+        found = {}
+        for split, name in SPLIT_FILES.items():
+            path = self.root / name
+            if path.is_file():
+                ids = read_json(path)
+                if not isinstance(ids, list):
+                    raise DataFormatError(path, "a split file must hold a list of vehicle frame ids")
+                try:
+                    found[split] = [int(i) for i in ids]
+                except (TypeError, ValueError):
+                    raise DataFormatError(path, "a split file holds an id that is not a number") from None
+        return found or {"train": sorted(self._records)}
+
+    def scenario_of(self, frame_id: int) -> str:
+        rec = self._records[frame_id]
+        return str(rec.get("scenario", f"{frame_id:06d}"))
+
+    def index(self) -> DatasetIndex:
+        """Splits -> scenarios -> vehicle frame ids; ids listed in a split file but absent from data_info are
+        left out (``missing_split_ids`` names them)."""
+        timestamps: dict[str, dict[str, list[int]]] = {}
+        agents: dict[str, list[int]] = {}
+        for split, ids in self._split_ids().items():
+            timestamps[split] = {}
+            for fid in sorted(set(ids) & set(self._records)):
+                scenario = self.scenario_of(fid)
+                timestamps[split].setdefault(scenario, []).append(fid)
+                agents[scenario] = [0, 1]
+        return DatasetIndex(root=str(self.root), format=self.format, timestamps=timestamps, agents=agents)
+
+    def missing_split_ids(self) -> dict[str, list[int]]:
+        return {s: sorted(set(ids) - set(self._records)) for s, ids in self._split_ids().items()}
+
+    # ------------------------------------------------------------------------------------------- loading
+    def load(self, split: str, scenario: str, timestamp: int, *, load_points: bool = True,
+             load_images: bool = True) -> ScenarioFrame:
+        """The vehicle (id 0) and infrastructure (id 1) frames of cooperative frame ``timestamp``."""
+        rec = self._records.get(int(timestamp))
+        if rec is None:
+            raise DataFormatError(self.root / "cooperative" / "data_info.json",
+                                  f"no cooperative frame with vehicle id {int(timestamp):06d}")
+        vid = Path(rec["vehicle_pointcloud_path"]).stem
+        iid = Path(rec["infrastructure_pointcloud_path"]).stem
+        vcal, ical = self.root / VEH / "calib", self.root / INF / "calib"
+        veh_pose_novatel = read_calib(vcal / "novatel_to_world" / f"{vid}.json")
+        veh_pose = veh_pose_novatel @ read_calib(vcal / "lidar_to_novatel" / f"{vid}.json")
+        inf_pose = read_calib(ical / "virtuallidar_to_world" / f"{iid}.json")
+        offset = rec.get("system_error_offset") or {}
+        info = self.root / "cooperative" / "data_info.json"
+        inf_pose[0, 3] += finite_array(info, offset.get("delta_x", 0.0), (1,), "system_error_offset.delta_x")[0]
+        inf_pose[1, 3] += finite_array(info, offset.get("delta_y", 0.0), (1,), "system_error_offset.delta_y")[0]
+
+        if self.labels == "cooperative":
+            world, ids, classes = read_labels(self.root / rec["cooperative_label_path"], world=True)
+            veh_boxes = (transform_boxes(world, np.linalg.inv(veh_pose)), ids, classes)
+            inf_boxes = (transform_boxes(world, np.linalg.inv(inf_pose)), ids.copy(), list(classes))
+        else:
+            veh_boxes = read_labels(self.root / VEH / "label" / "lidar" / f"{vid}.json", world=False)
+            inf_boxes = read_labels(self.root / INF / "label" / "virtuallidar" / f"{iid}.json", world=False,
+                                    id_offset=_INFRA_ID_OFFSET)
+
+        vehicle = self._agent(0, veh_pose, rec.get("vehicle_pointcloud_path"), rec.get("vehicle_image_path"),
+                              vcal / "camera_intrinsic" / f"{vid}.json", vcal / "lidar_to_camera" / f"{vid}.json",
+                              veh_boxes, load_points, load_images)
+        vehicle.vehicle_pose = veh_pose_novatel
+        infra = self._agent(1, inf_pose, rec.get("infrastructure_pointcloud_path"),
+                            rec.get("infrastructure_image_path"), ical / "camera_intrinsic" / f"{iid}.json",
+                            ical / "virtuallidar_to_camera" / f"{iid}.json", inf_boxes, load_points, load_images)
+        return ScenarioFrame(scenario=scenario, timestamp=int(timestamp), agents={0: vehicle, 1: infra}, split=split)
+
+    def _agent(self, agent_id: int, pose: np.ndarray, pcd_rel: Any, image_rel: Any, intrinsic_path: Path,
+               lidar_to_cam_path: Path, boxes: tuple, load_points: bool, load_images: bool) -> AgentFrame:
+        points = None
+        if load_points and isinstance(pcd_rel, str) and (self.root / pcd_rel).is_file():
+            points = read_pcd(self.root / pcd_rel)
+        cameras = None
+        if load_images and isinstance(image_rel, str) and image_rel and (self.root / image_rel).is_file():
+            calib = read_json(intrinsic_path)
+            intrinsic = finite_array(intrinsic_path, require_key(intrinsic_path, calib, "cam_K"), (3, 3), "cam_K")
+            if intrinsic[0, 0] <= 0 or intrinsic[1, 1] <= 0:
+                raise DataFormatError(intrinsic_path, "cam_K has a non-positive focal length")
+            dist = calib.get("cam_D")
+            distortion = None if dist is None else finite_array(intrinsic_path, dist, (np.size(dist),), "cam_D")
+            cam_to_lidar = np.linalg.inv(read_calib(lidar_to_cam_path))
+            cameras = [CameraView(name="front", image=read_image(self.root / image_rel), intrinsic=intrinsic,
+                                  cam_to_lidar=cam_to_lidar, distortion=distortion)]
+        b, ids, classes = boxes
+        return AgentFrame(agent_id=agent_id, lidar_pose=pose, points=points, cameras=cameras, boxes=b, box_ids=ids,
+                          box_classes=list(classes), is_infrastructure=agent_id == 1)
+
+
+class DAIRWriter:
+    """Writes typed frames (one vehicle agent and one infrastructure agent each) in the DAIR-V2X-C layout.
+
+    Frame id: the frame's timestamp when that id is free, else the next free number; ``write_frame`` returns
+    it, and rewriting the same (scenario, timestamp) reuses it. ``data_info.json`` files and split files are
+    written by :meth:`close` (also on leaving a ``with`` block); records already in ``root`` are kept, so
+    a writer can add frames to an existing folder. Cooperative labels are the union of the agents' boxes by id
+    (the first agent's box wins), in the world frame with ``world_8_points``.
+    """
+
+    def __init__(self, root: str | Path) -> None:
+        self.root = Path(root)
+        self._records: dict[int, dict] = {}
+        self._splits: dict[str, set[int]] = {s: set() for s in SPLIT_FILES}
+        info = self.root / "cooperative" / "data_info.json"
+        if info.is_file():
+            existing = DAIRReader(self.root)
+            self._records = dict(existing._records)
+            for split, ids in existing._split_ids().items():
+                self._splits[split] |= set(ids)
+
+    def __enter__(self) -> "DAIRWriter":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def _frame_id(self, frame: ScenarioFrame) -> int:
+        for fid, rec in self._records.items():
+            if rec.get("scenario") == frame.scenario and rec.get("timestamp") == frame.timestamp:
+                return fid
+        if frame.timestamp >= 0 and frame.timestamp not in self._records:
+            return int(frame.timestamp)
+        return max(self._records, default=-1) + 1
+
+    def write_frame(self, frame: ScenarioFrame) -> int:
+        """Write one cooperative frame; returns its vehicle frame id."""
+        if frame.split not in SPLIT_FILES:
+            raise ValueError(f"split must be one of {tuple(SPLIT_FILES)}, got {frame.split!r}")
+        vehicles = [a for a in frame.agents.values() if not a.is_infrastructure]
+        infras = [a for a in frame.agents.values() if a.is_infrastructure]
+        if len(vehicles) != 1 or len(infras) != 1:
+            raise ValueError(f"DAIR-V2X-C frames hold one vehicle and one infrastructure agent, got "
+                             f"{len(vehicles)} and {len(infras)}")
+        veh, inf = vehicles[0], infras[0]
+        fid = self._frame_id(frame)
+        name = f"{fid:06d}"
+        paths = {}
+        for side, agent, lidar_name in ((VEH, veh, "lidar"), (INF, inf, "virtuallidar")):
+            paths[side] = self._write_side(side, agent, name, lidar_name)
+        vcal = self.root / VEH / "calib"
+        novatel = veh.vehicle_pose if veh.vehicle_pose is not None else veh.lidar_pose
+        write_json(vcal / "novatel_to_world" / f"{name}.json", calib_dict(novatel))
+        write_json(vcal / "lidar_to_novatel" / f"{name}.json",
+                   {"transform": calib_dict(np.linalg.inv(novatel) @ veh.lidar_pose)})
+        write_json(self.root / INF / "calib" / "virtuallidar_to_world" / f"{name}.json", calib_dict(inf.lidar_pose))
+
+        merged: dict[int, tuple[np.ndarray, str]] = {}
+        for agent in (veh, inf):
+            world = transform_boxes(agent.boxes, agent.lidar_pose)
+            for k, bid in enumerate(np.asarray(agent.box_ids).tolist()):
+                cls = agent.box_classes[k] if k < len(agent.box_classes) else "Car"
+                merged.setdefault(int(bid), (world[k], cls))
+        ids = np.array(sorted(merged), dtype=np.int64)
+        boxes = np.stack([merged[i][0] for i in ids]) if len(ids) else np.zeros((0, 7))
+        label_rel = f"cooperative/label_world/{name}.json"
+        write_json(self.root / label_rel, _labels_json(boxes, ids, [merged[i][1] for i in ids], world=True))
+
+        self._records[fid] = {
+            "vehicle_image_path": paths[VEH][0], "vehicle_pointcloud_path": paths[VEH][1],
+            "infrastructure_image_path": paths[INF][0], "infrastructure_pointcloud_path": paths[INF][1],
+            "cooperative_label_path": label_rel, "system_error_offset": {"delta_x": 0.0, "delta_y": 0.0},
+            "scenario": frame.scenario, "timestamp": int(frame.timestamp)}
+        for ids_ in self._splits.values():
+            ids_.discard(fid)
+        self._splits[frame.split].add(fid)
+        return fid
+
+    def _write_side(self, side: str, agent: AgentFrame, name: str, lidar_name: str) -> tuple[str, str]:
+        base = self.root / side
+        pcd_rel, image_rel = f"{side}/velodyne/{name}.pcd", f"{side}/image/{name}.jpg"
+        if agent.points is not None:
+            write_pcd(self.root / pcd_rel, agent.points, encoding="binary", intensity_field="intensity",
+                      intensity_scale=256.0)
+        if agent.cameras:
+            if len(agent.cameras) > 1:
+                raise ValueError(f"DAIR-V2X-C has one camera per agent, agent {agent.agent_id} has "
+                                 f"{len(agent.cameras)}")
+            cam = agent.cameras[0]
+            write_image(self.root / image_rel, cam.image)
+            dist = cam.distortion if cam.distortion is not None else np.zeros(5)
+            write_json(base / "calib" / "camera_intrinsic" / f"{name}.json",
+                       {"cam_K": np.asarray(cam.intrinsic).reshape(-1).tolist(),
+                        "cam_D": np.asarray(dist).reshape(-1).tolist()})
+            to_cam = "lidar_to_camera" if side == VEH else "virtuallidar_to_camera"
+            write_json(base / "calib" / to_cam / f"{name}.json", calib_dict(np.linalg.inv(cam.cam_to_lidar)))
+        write_json(base / "label" / lidar_name / f"{name}.json",
+                   _labels_json(agent.boxes, agent.box_ids, agent.box_classes, world=False))
+        return image_rel, pcd_rel
+
+    def close(self) -> None:
+        """Write ``data_info.json`` (cooperative and both sides) and the split files."""
+        fids = sorted(self._records)
+        write_json(self.root / "cooperative" / "data_info.json", [self._records[f] for f in fids])
+        for side, to_cam, lidar_name in ((VEH, "lidar_to_camera", "lidar"), (INF, "virtuallidar_to_camera",
+                                                                             "virtuallidar")):
+            prefix = "vehicle" if side == VEH else "infrastructure"
+            rows = []
+            for f in fids:
+                n = Path(self._records[f][f"{prefix}_pointcloud_path"]).stem
+                rows.append({"frame_id": n, "image_path": f"image/{n}.jpg", "pointcloud_path": f"velodyne/{n}.pcd",
+                             "calib_camera_intrinsic_path": f"calib/camera_intrinsic/{n}.json",
+                             f"calib_{to_cam}_path": f"calib/{to_cam}/{n}.json",
+                             "label_lidar_std_path": f"label/{lidar_name}/{n}.json"})
+            write_json(self.root / side / "data_info.json", rows)
+        for split, name in SPLIT_FILES.items():
+            write_json(self.root / name, [f"{f:06d}" for f in sorted(self._splits[split])])
