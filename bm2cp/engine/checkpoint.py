@@ -1,0 +1,277 @@
+"""Checkpoints: safetensors weights plus a safetensors/JSON training state, written atomically.
+
+Layout of ``<run>/checkpoints/``::
+
+    step-00000420/model.safetensors   weights of the (unwrapped) model; metadata: format, model name,
+                                      resolved config (YAML text), epoch, step
+    step-00000420/state.safetensors   optimiser tensors and every rank's RNG states; metadata "state":
+                                      JSON with the optimiser's param groups, the train state (epoch, step, ...)
+    best.json                         {"checkpoint": "step-...", "metric": ..., "value": ...}
+
+A checkpoint folder is written under a temporary name and renamed into place, so a ``kill -9`` at any moment
+leaves either the previous checkpoints or the new complete one, never a half-written file. "Last" is the
+folder with the highest step. Nothing is pickled: tensors go to safetensors, everything else to JSON.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import torch
+from safetensors import safe_open
+from safetensors.torch import load_file, save_file
+
+from bm2cp.errors import CheckpointError
+
+FORMAT = "bm2cp-checkpoint-v1"
+MODEL_FILE = "model.safetensors"
+STATE_FILE = "state.safetensors"
+
+
+@dataclass
+class TrainState:
+    """Where training stands. ``epoch`` is the epoch being run (0-based); ``epoch_step`` counts its batches
+    already done (0 at an epoch boundary); ``step`` counts optimiser steps since the start of training."""
+
+    epoch: int = 0
+    step: int = 0
+    epoch_step: int = 0
+    best_value: float | None = None
+    best_step: int | None = None
+
+
+@dataclass
+class LoadedState:
+    """What :func:`read_training_state` returns: the train state, the optimiser state dict and RNG tensors
+    keyed by rank (``{rank: {name: tensor}}``)."""
+
+    train: TrainState
+    optimizer: dict
+    rng: dict[int, dict[str, torch.Tensor]]
+
+
+def _atomic_write_text(path: Path, text: str) -> None:
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+def _plain_state_dict(model: torch.nn.Module) -> dict[str, torch.Tensor]:
+    # Clones: safetensors refuses tensors that share storage, and the copy must not change under training.
+    return {k: v.detach().to("cpu", copy=True).contiguous() for k, v in model.state_dict().items()}
+
+
+def _flatten_optimizer(sd: dict) -> tuple[dict[str, torch.Tensor], dict]:
+    tensors: dict[str, torch.Tensor] = {}
+    scalars: dict[str, dict[str, Any]] = {}
+    for pid, slots in sd["state"].items():
+        for name, value in slots.items():
+            if isinstance(value, torch.Tensor):
+                tensors[f"optim.{pid}.{name}"] = value.detach().to("cpu", copy=True).contiguous()
+            else:
+                scalars.setdefault(str(pid), {})[name] = value
+    return tensors, {"param_groups": sd["param_groups"], "scalars": scalars}
+
+
+def _unflatten_optimizer(tensors: dict[str, torch.Tensor], meta: dict) -> dict:
+    state: dict[int, dict[str, Any]] = {}
+    for key, value in tensors.items():
+        if key.startswith("optim."):
+            _, pid, name = key.split(".", 2)
+            state.setdefault(int(pid), {})[name] = value
+    for pid, slots in meta["scalars"].items():
+        state.setdefault(int(pid), {}).update(slots)
+    return {"state": state, "param_groups": meta["param_groups"]}
+
+
+def describe_mismatch(expected: dict[str, torch.Tensor], found: dict[str, torch.Tensor], limit: int = 8) -> str:
+    """Words for how two state dicts differ (missing / unexpected keys, shape changes), '' when they fit."""
+    missing = sorted(set(expected) - set(found))
+    unexpected = sorted(set(found) - set(expected))
+    shapes = sorted(k for k in set(expected) & set(found) if tuple(expected[k].shape) != tuple(found[k].shape))
+
+    def listing(keys: list[str]) -> str:
+        more = f", ... ({len(keys) - limit} more)" if len(keys) > limit else ""
+        return ", ".join(keys[:limit]) + more
+
+    parts = []
+    if missing:
+        parts.append(f"{len(missing)} key(s) the model needs are missing: {listing(missing)}")
+    if unexpected:
+        parts.append(f"{len(unexpected)} key(s) the model does not have: {listing(unexpected)}")
+    if shapes:
+        shown = [f"{k} {tuple(found[k].shape)} vs model {tuple(expected[k].shape)}" for k in shapes]
+        parts.append(f"{len(shapes)} shape mismatch(es): {listing(shown)}")
+    return "; ".join(parts)
+
+
+def read_model_metadata(path: str | Path) -> dict[str, str]:
+    """The metadata of a ``model.safetensors`` (format, model name, config YAML, epoch, step)."""
+    p = Path(path)
+    if not p.is_file():
+        raise CheckpointError(f"{p}: checkpoint weights not found")
+    try:
+        with safe_open(str(p), framework="pt") as f:
+            meta = f.metadata() or {}
+    except Exception as exc:  # safetensors raises its own error types for corrupt headers
+        raise CheckpointError(f"{p}: not a readable safetensors file ({exc})") from None
+    if meta.get("format") != FORMAT:
+        raise CheckpointError(f"{p}: not a bm2cp checkpoint (format {meta.get('format')!r}, expected {FORMAT!r})")
+    return meta
+
+
+def load_model_weights(model: torch.nn.Module, path: str | Path, *, model_name: str | None = None) -> dict[str, str]:
+    """Load weights into ``model`` strictly; any difference raises :class:`CheckpointError` naming the keys.
+
+    Returns the checkpoint metadata.
+    """
+    p = Path(path)
+    meta = read_model_metadata(p)
+    try:
+        weights = load_file(str(p))
+    except Exception as exc:
+        raise CheckpointError(f"{p}: cannot read weights ({exc})") from None
+    own = model.state_dict()
+    problem = describe_mismatch(own, weights)
+    if problem:
+        trained = meta.get("model", "?")
+        which = f" (checkpoint model {trained!r}, asked for {model_name!r})" if model_name else ""
+        raise CheckpointError(f"{p}: checkpoint does not fit the model{which}: {problem}")
+    device = next((t.device for t in own.values()), torch.device("cpu"))
+    model.load_state_dict({k: v.to(device) for k, v in weights.items()}, strict=True)
+    return meta
+
+
+class CheckpointManager:
+    """Writes, finds and prunes the checkpoints of one run (``<run>/checkpoints``); rank 0 only."""
+
+    def __init__(self, *, directory: str | Path, keep_last: int = 2) -> None:
+        self.directory = Path(directory)
+        self.keep_last = max(1, keep_last)
+
+    # -- finding ---------------------------------------------------------------------------------------
+    def step_dirs(self) -> list[Path]:
+        if not self.directory.is_dir():
+            return []
+        dirs = [d for d in self.directory.iterdir() if d.is_dir() and d.name.startswith("step-")
+                and (d / MODEL_FILE).is_file() and (d / STATE_FILE).is_file()]
+        return sorted(dirs, key=lambda d: int(d.name.split("-", 1)[1]))
+
+    def last(self) -> Path | None:
+        dirs = self.step_dirs()
+        return dirs[-1] if dirs else None
+
+    def best(self) -> Path | None:
+        pointer = self.directory / "best.json"
+        if not pointer.is_file():
+            return None
+        try:
+            name = json.loads(pointer.read_text())["checkpoint"]
+        except (ValueError, KeyError) as exc:
+            raise CheckpointError(f"{pointer}: unreadable best-checkpoint pointer ({exc})") from None
+        d = self.directory / name
+        return d if (d / MODEL_FILE).is_file() else None
+
+    # -- writing ---------------------------------------------------------------------------------------
+    def save(self, *, model: torch.nn.Module, optimizer: torch.optim.Optimizer, train: TrainState,
+             rng: dict[int, dict[str, torch.Tensor]], model_name: str, config_yaml: str) -> Path:
+        """Write checkpoint ``step-<train.step>`` atomically and prune old ones; returns its folder."""
+        self.directory.mkdir(parents=True, exist_ok=True)
+        final = self.directory / f"step-{train.step:08d}"
+        tmp = self.directory / f".tmp-{final.name}-{os.getpid()}"
+        if tmp.exists():
+            shutil.rmtree(tmp)
+        tmp.mkdir()
+        meta = {"format": FORMAT, "model": model_name, "config": config_yaml,
+                "epoch": str(train.epoch), "step": str(train.step)}
+        save_file(_plain_state_dict(model), str(tmp / MODEL_FILE), metadata=meta)
+        tensors, optim_meta = _flatten_optimizer(optimizer.state_dict())
+        for rank, states in rng.items():
+            for name, value in states.items():
+                tensors[f"rng.{rank}.{name}"] = value.detach().to("cpu", copy=True).contiguous()
+        state_meta = {"format": FORMAT, "state": json.dumps({"train": asdict(train), "optimizer": optim_meta})}
+        save_file(tensors, str(tmp / STATE_FILE), metadata=state_meta)
+        for f in tmp.iterdir():
+            with open(f, "rb") as fh:
+                os.fsync(fh.fileno())
+        if final.exists():  # a re-run of the same step after a resume: replace it
+            old = self.directory / f".old-{final.name}-{os.getpid()}"
+            os.replace(final, old)
+            os.replace(tmp, final)
+            shutil.rmtree(old, ignore_errors=True)
+        else:
+            os.replace(tmp, final)
+        self._prune()
+        return final
+
+    def mark_best(self, checkpoint: Path, *, metric: str, value: float) -> None:
+        _atomic_write_text(self.directory / "best.json",
+                           json.dumps({"checkpoint": checkpoint.name, "metric": metric, "value": value}) + "\n")
+        self._prune()
+
+    def remove_stale(self) -> None:
+        """Delete temporary folders left by a process killed while writing."""
+        if self.directory.is_dir():
+            for d in self.directory.iterdir():
+                if d.is_dir() and (d.name.startswith(".tmp-") or d.name.startswith(".old-")):
+                    shutil.rmtree(d, ignore_errors=True)
+
+    def _prune(self) -> None:
+        dirs = self.step_dirs()
+        keep = set(dirs[-self.keep_last:])
+        best = self.best()
+        if best is not None:
+            keep.add(best)
+        for d in dirs:
+            if d not in keep:
+                shutil.rmtree(d, ignore_errors=True)
+
+
+def read_training_state(checkpoint: str | Path) -> LoadedState:
+    """Read ``state.safetensors`` of a checkpoint folder."""
+    p = Path(checkpoint) / STATE_FILE
+    if not p.is_file():
+        raise CheckpointError(f"{p}: training state not found")
+    try:
+        with safe_open(str(p), framework="pt") as f:
+            meta = f.metadata() or {}
+        tensors = load_file(str(p))
+        blob = json.loads(meta["state"])
+    except CheckpointError:
+        raise
+    except Exception as exc:
+        raise CheckpointError(f"{p}: unreadable training state ({exc})") from None
+    rng: dict[int, dict[str, torch.Tensor]] = {}
+    for key, value in tensors.items():
+        if key.startswith("rng."):
+            _, rank, name = key.split(".", 2)
+            rng.setdefault(int(rank), {})[name] = value
+    return LoadedState(train=TrainState(**blob["train"]), optimizer=_unflatten_optimizer(tensors, blob["optimizer"]),
+                       rng=rng)
+
+
+def resolve_checkpoint(path: str | Path) -> tuple[Path, Path | None]:
+    """A run folder, a checkpoint folder or a ``model.safetensors`` -> (weights file, run folder or None).
+
+    A run folder gives its best checkpoint, or its last when no validation has marked a best one.
+    """
+    p = Path(path)
+    if not p.exists():
+        raise CheckpointError(f"{p}: no such run folder or checkpoint")
+    if p.is_file():
+        run = p.parent.parent.parent if p.parent.parent.name == "checkpoints" else None
+        return p, run
+    if (p / MODEL_FILE).is_file():
+        run = p.parent.parent if p.parent.name == "checkpoints" else None
+        return p / MODEL_FILE, run
+    manager = CheckpointManager(directory=p / "checkpoints")
+    chosen = manager.best() or manager.last()
+    if chosen is None:
+        raise CheckpointError(f"{p}: neither a checkpoint nor a run folder with checkpoints "
+                              f"(expected {MODEL_FILE} or checkpoints/step-*/)")
+    return chosen / MODEL_FILE, p

@@ -1,0 +1,82 @@
+"""Per-frame results -> AP and communication figures (:class:`~bm2cp.eval.evaluator.DetectionEvaluator`) and
+-> the evaluator's predictions file.
+
+Communication per frame is what all collaborators sent the ego in that frame: the sum over its messages of
+``num_elements`` (values + indices) and ``num_bytes`` (the evaluator's definition, :mod:`bm2cp.eval.comm_volume`);
+the mean of the feature values alone (the paper's ``|F|_0``) is reported next to it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Sequence
+
+import numpy as np
+
+from bm2cp.engine.experiment import EvalConfig
+from bm2cp.engine.inference import FrameResult
+from bm2cp.eval.comm_volume import log2_volume
+from bm2cp.eval.evaluator import DetectionEvaluator, EvalResult
+from bm2cp.eval.predictions import FramePredictions, save_predictions
+
+
+@dataclass
+class Scores:
+    """An :class:`EvalResult` plus the engine's extra communication figure."""
+
+    result: EvalResult
+    mean_value_elements: float | None
+
+    def metrics(self) -> dict[str, float]:
+        """Flat scalars for logs: ``ap@0.5``, ``recall@0.5``, ..., ``comm_log2``, ``comm_mean_elements``, ..."""
+        out: dict[str, float] = {}
+        for t in self.result.iou_thresholds:
+            out[f"ap@{t:g}"] = float(self.result.ap[t])
+            out[f"recall@{t:g}"] = float(self.result.recall[t])
+        for key, value in (("comm_log2", self.result.comm_log2), ("comm_mean_elements", self.result.mean_elements),
+                           ("comm_mean_bytes", self.result.mean_bytes),
+                           ("comm_mean_value_elements", self.mean_value_elements)):
+            if value is not None:
+                out[key] = float(value)
+        return out
+
+    def to_dict(self) -> dict[str, Any]:
+        d = self.result.to_dict()
+        mv = self.mean_value_elements
+        d["communication"]["mean_value_elements"] = mv
+        d["communication"]["log2_value_elements"] = None if mv is None else log2_volume(mv)
+        return d
+
+
+def score_frames(frames: Sequence[FrameResult], cfg: EvalConfig) -> Scores:
+    evaluator = DetectionEvaluator(iou_thresholds=tuple(cfg.iou_thresholds), global_sort=cfg.global_sort)
+    for f in frames:
+        evaluator.process(f.boxes, f.scores, f.gt_boxes, num_elements=f.num_elements, num_bytes=f.num_bytes)
+    mean_values = float(np.mean([f.num_value_elements for f in frames])) if frames else None
+    return Scores(result=evaluator.evaluate(), mean_value_elements=mean_values)
+
+
+def frame_ids(frames: Sequence[FrameResult], split: str) -> list[str]:
+    """``split/scenario/timestamp`` (the predictions file's naming), plus ``/ego<id>`` where a frame repeats."""
+    base = [f"{split}/{f.scenario}/{f.timestamp:06d}" for f in frames]
+    counts: dict[str, int] = {}
+    for b in base:
+        counts[b] = counts.get(b, 0) + 1
+    return [b if counts[b] == 1 else f"{b}/ego{f.ego_id}" for b, f in zip(base, frames)]
+
+
+def write_predictions(path: str | Path, frames: Sequence[FrameResult], *, split: str,
+                      metadata: dict[str, Any]) -> None:
+    """Save ``frames`` as the evaluator's predictions file (NPZ, atomic)."""
+    ids = frame_ids(frames, split)
+    save_predictions(path, [FramePredictions(frame_id=i, pred_boxes=f.boxes.astype(np.float64),
+                                             pred_scores=f.scores.astype(np.float64),
+                                             gt_boxes=f.gt_boxes.astype(np.float64),
+                                             num_elements=float(f.num_elements), num_bytes=float(f.num_bytes))
+                            for i, f in zip(ids, frames)], metadata=metadata)
+
+
+def nan_to_none(value: float | None) -> float | None:
+    return None if value is None or (isinstance(value, float) and math.isnan(value)) else value
