@@ -30,7 +30,7 @@ from torch import nn
 def straight_through_threshold(weight: torch.Tensor, threshold: float) -> torch.Tensor:
     """Hard ``weight > threshold`` (0 / 1) in the forward pass, gradient of ``weight`` in the backward pass."""
     hard = (weight > threshold).to(weight.dtype)
-    return hard + weight - weight.detach()
+    return hard + (weight - weight.detach())  # the bracket is exactly 0 forward, so the mask is exactly 0 / 1
 
 
 class CameraVoxelFilter(nn.Module):
