@@ -35,8 +35,6 @@ from __future__ import annotations
 
 import hashlib
 from pathlib import Path
-from typing import Any
-
 import numpy as np
 
 from bm2cp.data.io import (finite_array, read_image, read_json, read_pcd, require_key, write_image, write_json,
@@ -209,61 +207,83 @@ class DAIRReader:
         return {s: sorted(set(ids) - set(self._records)) for s, ids in self._split_ids().items()}
 
     # ------------------------------------------------------------------------------------------- loading
-    def load(self, split: str, scenario: str, timestamp: int, *, load_points: bool = True,
-             load_images: bool = True) -> ScenarioFrame:
-        """The vehicle (id 0) and infrastructure (id 1) frames of cooperative frame ``timestamp``."""
-        rec = self._records.get(int(timestamp))
+    def frame_paths(self, frame_id: int) -> dict[str, Path]:
+        """Every file of one cooperative frame by role (``veh_pcd``, ``inf_to_world``, ``coop_label``, ...)."""
+        rec = self._records.get(int(frame_id))
         if rec is None:
             raise DataFormatError(self.root / "cooperative" / "data_info.json",
-                                  f"no cooperative frame with vehicle id {int(timestamp):06d}")
+                                  f"no cooperative frame with vehicle id {int(frame_id):06d}")
         vid = Path(rec["vehicle_pointcloud_path"]).stem
         iid = Path(rec["infrastructure_pointcloud_path"]).stem
-        vcal, ical = self.root / VEH / "calib", self.root / INF / "calib"
-        veh_pose_novatel = read_calib(vcal / "novatel_to_world" / f"{vid}.json")
-        veh_pose = veh_pose_novatel @ read_calib(vcal / "lidar_to_novatel" / f"{vid}.json")
-        inf_pose = read_calib(ical / "virtuallidar_to_world" / f"{iid}.json")
-        offset = rec.get("system_error_offset") or {}
+        v, i = self.root / VEH, self.root / INF
+        return {
+            "veh_pcd": self.root / rec["vehicle_pointcloud_path"],
+            "inf_pcd": self.root / rec["infrastructure_pointcloud_path"],
+            "veh_image": self.root / str(rec.get("vehicle_image_path") or f"{VEH}/image/{vid}.jpg"),
+            "inf_image": self.root / str(rec.get("infrastructure_image_path") or f"{INF}/image/{iid}.jpg"),
+            "coop_label": self.root / rec["cooperative_label_path"],
+            "veh_label": v / "label" / "lidar" / f"{vid}.json",
+            "inf_label": i / "label" / "virtuallidar" / f"{iid}.json",
+            "veh_novatel_to_world": v / "calib" / "novatel_to_world" / f"{vid}.json",
+            "veh_lidar_to_novatel": v / "calib" / "lidar_to_novatel" / f"{vid}.json",
+            "veh_intrinsic": v / "calib" / "camera_intrinsic" / f"{vid}.json",
+            "veh_lidar_to_camera": v / "calib" / "lidar_to_camera" / f"{vid}.json",
+            "inf_to_world": i / "calib" / "virtuallidar_to_world" / f"{iid}.json",
+            "inf_intrinsic": i / "calib" / "camera_intrinsic" / f"{iid}.json",
+            "inf_lidar_to_camera": i / "calib" / "virtuallidar_to_camera" / f"{iid}.json",
+        }
+
+    def poses(self, frame_id: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(vehicle LiDAR pose, vehicle novatel pose, infrastructure LiDAR pose with the system error offset)."""
+        p = self.frame_paths(frame_id)
+        novatel = read_calib(p["veh_novatel_to_world"])
+        veh_pose = novatel @ read_calib(p["veh_lidar_to_novatel"])
+        inf_pose = read_calib(p["inf_to_world"])
         info = self.root / "cooperative" / "data_info.json"
+        offset = self._records[int(frame_id)].get("system_error_offset") or {}
+        if not isinstance(offset, dict):
+            raise DataFormatError(info, f"frame {int(frame_id):06d}: system_error_offset must be a mapping")
         inf_pose[0, 3] += finite_array(info, offset.get("delta_x", 0.0), (1,), "system_error_offset.delta_x")[0]
         inf_pose[1, 3] += finite_array(info, offset.get("delta_y", 0.0), (1,), "system_error_offset.delta_y")[0]
+        return veh_pose, novatel, inf_pose
 
+    def load_camera(self, image_path: Path, intrinsic_path: Path, lidar_to_camera_path: Path) -> CameraView:
+        """The ``front`` camera of one side: image, ``cam_K`` (``cam_D`` kept as distortion), camera -> LiDAR."""
+        calib = read_json(intrinsic_path)
+        intrinsic = finite_array(intrinsic_path, require_key(intrinsic_path, calib, "cam_K"), (3, 3), "cam_K")
+        if intrinsic[0, 0] <= 0 or intrinsic[1, 1] <= 0:
+            raise DataFormatError(intrinsic_path, "cam_K has a non-positive focal length")
+        dist = calib.get("cam_D")
+        distortion = None if dist is None else finite_array(intrinsic_path, dist, (np.size(dist),), "cam_D")
+        cam_to_lidar = np.linalg.inv(read_calib(lidar_to_camera_path))
+        return CameraView(name="front", image=read_image(image_path), intrinsic=intrinsic,
+                          cam_to_lidar=cam_to_lidar, distortion=distortion)
+
+    def load(self, split: str, scenario: str, timestamp: int, *, load_points: bool = True,
+             load_images: bool = True) -> ScenarioFrame:
+        """The vehicle (id 0) and infrastructure (id 1) frames of cooperative frame ``timestamp``; a missing
+        point cloud or image gives ``points=None`` / ``cameras=None``."""
+        p = self.frame_paths(timestamp)
+        veh_pose, novatel, inf_pose = self.poses(timestamp)
         if self.labels == "cooperative":
-            world, ids, classes = read_labels(self.root / rec["cooperative_label_path"], world=True)
-            veh_boxes = (transform_boxes(world, np.linalg.inv(veh_pose)), ids, classes)
-            inf_boxes = (transform_boxes(world, np.linalg.inv(inf_pose)), ids.copy(), list(classes))
+            world, ids, classes = read_labels(p["coop_label"], world=True)
+            boxes = {"veh": (transform_boxes(world, np.linalg.inv(veh_pose)), ids, classes),
+                     "inf": (transform_boxes(world, np.linalg.inv(inf_pose)), ids.copy(), list(classes))}
         else:
-            veh_boxes = read_labels(self.root / VEH / "label" / "lidar" / f"{vid}.json", world=False)
-            inf_boxes = read_labels(self.root / INF / "label" / "virtuallidar" / f"{iid}.json", world=False,
-                                    id_offset=_INFRA_ID_OFFSET)
-
-        vehicle = self._agent(0, veh_pose, rec.get("vehicle_pointcloud_path"), rec.get("vehicle_image_path"),
-                              vcal / "camera_intrinsic" / f"{vid}.json", vcal / "lidar_to_camera" / f"{vid}.json",
-                              veh_boxes, load_points, load_images)
-        vehicle.vehicle_pose = veh_pose_novatel
-        infra = self._agent(1, inf_pose, rec.get("infrastructure_pointcloud_path"),
-                            rec.get("infrastructure_image_path"), ical / "camera_intrinsic" / f"{iid}.json",
-                            ical / "virtuallidar_to_camera" / f"{iid}.json", inf_boxes, load_points, load_images)
-        return ScenarioFrame(scenario=scenario, timestamp=int(timestamp), agents={0: vehicle, 1: infra}, split=split)
-
-    def _agent(self, agent_id: int, pose: np.ndarray, pcd_rel: Any, image_rel: Any, intrinsic_path: Path,
-               lidar_to_cam_path: Path, boxes: tuple, load_points: bool, load_images: bool) -> AgentFrame:
-        points = None
-        if load_points and isinstance(pcd_rel, str) and (self.root / pcd_rel).is_file():
-            points = read_pcd(self.root / pcd_rel)
-        cameras = None
-        if load_images and isinstance(image_rel, str) and image_rel and (self.root / image_rel).is_file():
-            calib = read_json(intrinsic_path)
-            intrinsic = finite_array(intrinsic_path, require_key(intrinsic_path, calib, "cam_K"), (3, 3), "cam_K")
-            if intrinsic[0, 0] <= 0 or intrinsic[1, 1] <= 0:
-                raise DataFormatError(intrinsic_path, "cam_K has a non-positive focal length")
-            dist = calib.get("cam_D")
-            distortion = None if dist is None else finite_array(intrinsic_path, dist, (np.size(dist),), "cam_D")
-            cam_to_lidar = np.linalg.inv(read_calib(lidar_to_cam_path))
-            cameras = [CameraView(name="front", image=read_image(self.root / image_rel), intrinsic=intrinsic,
-                                  cam_to_lidar=cam_to_lidar, distortion=distortion)]
-        b, ids, classes = boxes
-        return AgentFrame(agent_id=agent_id, lidar_pose=pose, points=points, cameras=cameras, boxes=b, box_ids=ids,
-                          box_classes=list(classes), is_infrastructure=agent_id == 1)
+            boxes = {"veh": read_labels(p["veh_label"], world=False),
+                     "inf": read_labels(p["inf_label"], world=False, id_offset=_INFRA_ID_OFFSET)}
+        agents = {}
+        for agent_id, side, pose in ((0, "veh", veh_pose), (1, "inf", inf_pose)):
+            points = read_pcd(p[f"{side}_pcd"]) if load_points and p[f"{side}_pcd"].is_file() else None
+            cameras = None
+            if load_images and p[f"{side}_image"].is_file():
+                cameras = [self.load_camera(p[f"{side}_image"], p[f"{side}_intrinsic"], p[f"{side}_lidar_to_camera"])]
+            b, ids, classes = boxes[side]
+            agents[agent_id] = AgentFrame(agent_id=agent_id, lidar_pose=pose, points=points, cameras=cameras,
+                                          boxes=b, box_ids=ids, box_classes=list(classes),
+                                          is_infrastructure=agent_id == 1,
+                                          vehicle_pose=novatel if agent_id == 0 else None)
+        return ScenarioFrame(scenario=scenario, timestamp=int(timestamp), agents=agents, split=split)
 
 
 class DAIRWriter:

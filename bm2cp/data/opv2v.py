@@ -213,31 +213,37 @@ class OPV2VReader:
         """Camera numbers with a ``camera{i}`` entry in a frame YAML, ascending."""
         return sorted(int(m.group(1)) for k in meta if isinstance(k, str) and (m := _CAMERA_KEY.match(k)))
 
+    def camera_calibration(self, yaml_path: Path, meta: dict, i: int, lidar_pose: np.ndarray
+                           ) -> tuple[np.ndarray, np.ndarray]:
+        """(intrinsic 3x3, cam_to_lidar 4x4 OpenCV camera -> our LiDAR frame) of ``camera{i}`` in a frame YAML."""
+        key = f"camera{i}"
+        calib = require_key(yaml_path, meta, key)
+        intrinsic = finite_array(yaml_path, require_key(yaml_path, calib, "intrinsic", key), (3, 3),
+                                 f"{key}.intrinsic")
+        if intrinsic[0, 0] <= 0 or intrinsic[1, 1] <= 0:
+            raise DataFormatError(yaml_path, f"{key}.intrinsic has a non-positive focal length")
+        if calib.get("cords") is not None:
+            cam_world = carla_to_matrix(finite_array(yaml_path, calib["cords"], (6,), f"{key}.cords"))
+            return intrinsic, np.linalg.inv(lidar_pose) @ cam_world @ CV_TO_BODY
+        if calib.get("extrinsic") is not None:
+            lidar_to_ue4 = finite_array(yaml_path, calib["extrinsic"], (4, 4), f"{key}.extrinsic")
+            return intrinsic, _FLIP_Y @ np.linalg.inv(lidar_to_ue4) @ CV_TO_UE4
+        raise DataFormatError(yaml_path, f"{key} has neither 'cords' nor 'extrinsic'")
+
     def _load_camera(self, split: str, scenario: str, agent_id: int, timestamp: int, i: int, meta: dict,
                      lidar_pose: np.ndarray) -> CameraView | None:
         image_path = self.frame_path(split, scenario, agent_id, timestamp, f"_camera{i}.png")
         if not image_path.is_file():
             return None  # some scenes lack camera files: the camera is absent
         ypath = self.frame_path(split, scenario, agent_id, timestamp, ".yaml")
-        calib = meta[f"camera{i}"]
-        key = f"camera{i}"
-        intrinsic = finite_array(ypath, require_key(ypath, calib, "intrinsic", key), (3, 3), f"{key}.intrinsic")
-        if intrinsic[0, 0] <= 0 or intrinsic[1, 1] <= 0:
-            raise DataFormatError(ypath, f"{key}.intrinsic has a non-positive focal length")
-        if calib.get("cords") is not None:
-            cam_world = carla_to_matrix(finite_array(ypath, calib["cords"], (6,), f"{key}.cords"))
-            cam_to_lidar = np.linalg.inv(lidar_pose) @ cam_world @ CV_TO_BODY
-        elif calib.get("extrinsic") is not None:
-            lidar_to_ue4 = finite_array(ypath, calib["extrinsic"], (4, 4), f"{key}.extrinsic")
-            cam_to_lidar = _FLIP_Y @ np.linalg.inv(lidar_to_ue4) @ CV_TO_UE4
-        else:
-            raise DataFormatError(ypath, f"{key} has neither 'cords' nor 'extrinsic'")
+        intrinsic, cam_to_lidar = self.camera_calibration(ypath, meta, i, lidar_pose)
         depth_path = self.frame_path(split, scenario, agent_id, timestamp, f"_camera{i}_depth.png")
         image = read_image(image_path)
         depth = read_depth_png(depth_path) if depth_path.is_file() else None
         if depth is not None and depth.shape != image.shape[:2]:
             raise DataFormatError(depth_path, f"depth map {depth.shape} does not match image {image.shape[:2]}")
-        return CameraView(name=key, image=image, intrinsic=intrinsic, cam_to_lidar=cam_to_lidar, depth=depth)
+        return CameraView(name=f"camera{i}", image=image, intrinsic=intrinsic, cam_to_lidar=cam_to_lidar,
+                          depth=depth)
 
 
 class OPV2VWriter:

@@ -1,0 +1,302 @@
+"""Dataset validation behind ``bm2cp check-dataset``: read every file of an OPV2V or DAIR-V2X-C folder the way
+the readers do, keep going past errors, and collect counts, problems and warnings.
+
+A *problem* makes a frame (or part of it) unusable: an unreadable, truncated or inconsistent file, a missing
+key, a wrong shape, a non-finite value, an image without calibration. A *warning* is something the readers
+handle but the user may want to know: a missing sensor file (the agent then has no LiDAR / fewer cameras), an
+agent lacking some of the ego's frames, a missing ``data_protocol.yaml``. Each file is checked on its own so
+one bad file never hides another. ``quick`` skips decoding point clouds and images (only their presence is
+checked); ``max_frames`` checks at most that many frames per split, spread evenly over the split.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from bm2cp.data.dair import DAIRReader, read_calib, read_labels
+from bm2cp.data.datasets import detect_format
+from bm2cp.data.io import finite_array, read_depth_png, read_image, read_json, read_pcd, read_yaml, require_key
+from bm2cp.data.opv2v import OPV2VReader, sort_agent_folders
+from bm2cp.errors import DataFormatError
+
+_CAMERA_FILE = re.compile(r"^(\d+)_camera(\d+)\.png$")
+_WARNINGS_SHOWN = 30
+
+
+@dataclass
+class Issue:
+    """One finding: the file (or folder) and what is wrong with it."""
+
+    path: str
+    problem: str
+
+    def __str__(self) -> str:
+        return f"{self.path}: {self.problem}"
+
+
+@dataclass
+class SplitCounts:
+    """What one split holds (``frames``) and what was checked of it (the other counts)."""
+
+    scenarios: int = 0
+    frames: int = 0
+    checked: int = 0
+    agents: set[int] = field(default_factory=set)
+    agent_frames: int = 0
+    cameras: int = 0
+    boxes: int = 0
+    points: int = 0
+
+
+@dataclass
+class CheckReport:
+    """Counts per split, problems (exit code 1) and warnings of one dataset folder."""
+
+    root: str
+    format: str
+    quick: bool
+    splits: dict[str, SplitCounts] = field(default_factory=dict)
+    problems: list[Issue] = field(default_factory=list)
+    warnings: list[Issue] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return not self.problems
+
+    def problem(self, path: Path | str, text: str) -> None:
+        self.problems.append(Issue(str(path), text))
+
+    def error(self, exc: DataFormatError) -> None:
+        self.problems.append(Issue(str(exc.path), exc.problem))
+
+    def warn(self, path: Path | str, text: str) -> None:
+        self.warnings.append(Issue(str(path), text))
+
+    def render(self) -> str:
+        """The human-readable report: a table of counts, every problem, the first warnings."""
+        lines = [f"dataset {self.root} (format {self.format}{', quick: files not decoded' if self.quick else ''})"]
+        head = ("split", "scenarios", "frames", "checked", "agents", "agent-frames", "cameras", "boxes", "points")
+        rows = [head] + [(name, c.scenarios, c.frames, c.checked, len(c.agents), c.agent_frames, c.cameras,
+                          c.boxes, "-" if self.quick else c.points) for name, c in self.splits.items()]
+        widths = [max(len(str(r[k])) for r in rows) for k in range(len(head))]
+        lines += ["  " + "  ".join(str(v).rjust(w) if k else str(v).ljust(w) for k, (v, w) in
+                                   enumerate(zip(r, widths))) for r in rows]
+        lines.append(f"problems: {len(self.problems)}")
+        lines += [f"  {p}" for p in self.problems]
+        lines.append(f"warnings: {len(self.warnings)}")
+        lines += [f"  {w}" for w in self.warnings[:_WARNINGS_SHOWN]]
+        if len(self.warnings) > _WARNINGS_SHOWN:
+            lines.append(f"  ... and {len(self.warnings) - _WARNINGS_SHOWN} more warnings")
+        lines.append("result: OK" if self.ok else f"result: {len(self.problems)} problem(s) found")
+        return "\n".join(lines)
+
+
+def _select(frames: list, max_frames: int | None) -> list:
+    if max_frames is None or len(frames) <= max_frames:
+        return frames
+    keep = np.unique(np.linspace(0, len(frames) - 1, max(max_frames, 1)).round().astype(int))
+    return [frames[k] for k in keep]
+
+
+def check_dataset(path: str | Path, *, max_frames: int | None = None, quick: bool = False,
+                  progress: bool = False) -> CheckReport:
+    """Validate the dataset at ``path`` (format auto-detected). Raises DataFormatError only when ``path`` is
+    not a dataset folder at all; everything else becomes a problem or warning of the report."""
+    fmt = detect_format(path)
+    report = CheckReport(root=str(path), format=fmt, quick=quick)
+    if fmt == "opv2v":
+        _check_opv2v(Path(path), report, max_frames, progress)
+    else:
+        _check_dair(Path(path), report, max_frames, progress)
+    return report
+
+
+# -------------------------------------------------------------------------------------------------- OPV2V
+def _check_opv2v(root: Path, report: CheckReport, max_frames: int | None, progress: bool) -> None:
+    reader = OPV2VReader(root)
+    for split in reader.splits():
+        counts = report.splits.setdefault(split, SplitCounts())
+        frames: list[tuple[str, int, list[int]]] = []
+        for scenario in reader.scenarios(split):
+            folder = root / split / scenario
+            counts.scenarios += 1
+            if not (folder / "data_protocol.yaml").is_file():
+                report.warn(folder, "no data_protocol.yaml")
+            names = [p.name for p in folder.iterdir() if p.is_dir()]
+            for name in sorted(set(names) - set(sort_agent_folders(names))):
+                report.warn(folder / name, "folder name is not an agent id (ignored)")
+            ids = reader.agent_ids(split, scenario)
+            if not ids:
+                report.problem(folder, "scenario has no agent folders")
+                continue
+            stamps = {aid: reader.agent_timestamps(split, scenario, aid) for aid in ids}
+            ego_ts = stamps[ids[0]]
+            if not ego_ts:
+                report.problem(folder / str(ids[0]), "the first (ego) agent has no frame YAML")
+            for aid in ids[1:]:
+                lacking = sorted(set(ego_ts) - set(stamps[aid]))
+                if lacking:
+                    report.warn(folder / str(aid), f"lacks {len(lacking)} of the ego's frames "
+                                                   f"(first {lacking[0]:06d}); it is left out of those frames")
+            counts.frames += len(ego_ts)
+            frames += [(scenario, t, ids) for t in ego_ts]
+        listings: dict[Path, dict[str, set[int]]] = {}
+        for scenario, t, ids in tqdm(_select(frames, max_frames), desc=f"check {split}", unit="frame",
+                                     disable=not progress, leave=False):
+            counts.checked += 1
+            for aid in ids:
+                folder = root / split / scenario / str(aid)
+                if folder not in listings:
+                    listings[folder] = _camera_files(folder)
+                if reader.frame_path(split, scenario, aid, t, ".yaml").is_file():
+                    _check_opv2v_agent(reader, split, scenario, aid, t, listings[folder], counts, report)
+
+
+def _camera_files(folder: Path) -> dict[str, set[int]]:
+    """Frame stem -> camera numbers with an image file, from one listing of an agent folder."""
+    out: dict[str, set[int]] = {}
+    for p in folder.iterdir():
+        m = _CAMERA_FILE.match(p.name)
+        if m:
+            out.setdefault(m.group(1), set()).add(int(m.group(2)))
+    return out
+
+
+def _check_opv2v_agent(reader: OPV2VReader, split: str, scenario: str, aid: int, t: int,
+                       camera_files: dict[str, set[int]], counts: SplitCounts, report: CheckReport) -> None:
+    ypath = reader.frame_path(split, scenario, aid, t, ".yaml")
+    meta = agent = None
+    try:
+        meta = read_yaml(ypath)
+        agent = reader.load_agent(split, scenario, aid, t, load_points=False, load_images=False)
+        counts.agent_frames += 1
+        counts.agents.add(aid)
+        counts.boxes += len(agent.boxes)
+    except DataFormatError as exc:
+        report.error(exc)
+    pcd = reader.frame_path(split, scenario, aid, t, ".pcd")
+    if not pcd.is_file():
+        report.warn(pcd, "no point cloud file (the agent has no LiDAR in this frame)")
+    elif not report.quick:
+        try:
+            n = len(read_pcd(pcd))
+            counts.points += n
+            if n == 0:
+                report.warn(pcd, "point cloud has no finite point")
+        except DataFormatError as exc:
+            report.error(exc)
+    files = camera_files.get(f"{t:06d}", set())
+    keys = set(reader.camera_indices(meta)) if meta is not None else set()
+    for i in sorted(files | keys):
+        image = reader.frame_path(split, scenario, aid, t, f"_camera{i}.png")
+        if i not in keys:
+            if meta is not None:
+                report.problem(image, f"image has no camera{i} calibration in {ypath.name}")
+            continue
+        if i not in files:
+            report.warn(ypath, f"camera{i} has no image file (the agent has fewer cameras)")
+            continue
+        try:
+            if agent is not None:
+                reader.camera_calibration(ypath, meta, i, agent.lidar_pose)
+            counts.cameras += 1
+        except DataFormatError as exc:
+            report.error(exc)
+        if report.quick:
+            continue
+        try:
+            shape = read_image(image).shape[:2]
+            depth = reader.frame_path(split, scenario, aid, t, f"_camera{i}_depth.png")
+            if depth.is_file() and read_depth_png(depth).shape != shape:
+                report.problem(depth, f"depth map size differs from the image's {shape}")
+        except DataFormatError as exc:
+            report.error(exc)
+
+
+# --------------------------------------------------------------------------------------------------- DAIR
+def _check_dair(root: Path, report: CheckReport, max_frames: int | None, progress: bool) -> None:
+    try:
+        reader = DAIRReader(root)
+        index = reader.index()
+        missing = reader.missing_split_ids()
+    except DataFormatError as exc:
+        report.error(exc)
+        return
+    for exc in reader.record_problems:
+        report.error(exc)
+    for split, ids in missing.items():
+        if ids:
+            report.problem(root / f"{split}.json", f"{len(ids)} frame id(s) of split {split} are not in "
+                                                   f"cooperative/data_info.json (first {ids[0]:06d})")
+    for split, scenarios in index.timestamps.items():
+        counts = report.splits.setdefault(split, SplitCounts())
+        counts.scenarios = len(scenarios)
+        frames = [(s, t) for s, ts in scenarios.items() for t in ts]
+        counts.frames = len(frames)
+        for _, fid in tqdm(_select(frames, max_frames), desc=f"check {split}", unit="frame",
+                           disable=not progress, leave=False):
+            counts.checked += 1
+            _check_dair_frame(reader, fid, counts, report)
+
+
+def _check_dair_frame(reader: DAIRReader, fid: int, counts: SplitCounts, report: CheckReport) -> None:
+    p = reader.frame_paths(fid)
+    calib_ok = True
+    for key in ("veh_novatel_to_world", "veh_lidar_to_novatel", "inf_to_world"):
+        try:
+            read_calib(p[key])
+        except DataFormatError as exc:
+            report.error(exc)
+            calib_ok = False
+    if calib_ok:
+        try:
+            reader.poses(fid)
+        except DataFormatError as exc:
+            report.error(exc)
+    try:
+        counts.boxes += len(read_labels(p["coop_label"], world=True)[0])
+    except DataFormatError as exc:
+        report.error(exc)
+    for side, agent_id, label in (("veh", 0, "veh_label"), ("inf", 1, "inf_label")):
+        counts.agents.add(agent_id)
+        counts.agent_frames += 1
+        if not p[label].is_file():
+            report.warn(p[label], "no single-side label file")
+        else:
+            try:
+                read_labels(p[label], world=False)
+            except DataFormatError as exc:
+                report.error(exc)
+        pcd = p[f"{side}_pcd"]
+        if not pcd.is_file():
+            report.warn(pcd, "no point cloud file (the agent has no LiDAR in this frame)")
+        elif not report.quick:
+            try:
+                counts.points += len(read_pcd(pcd))
+            except DataFormatError as exc:
+                report.error(exc)
+        image = p[f"{side}_image"]
+        if not image.is_file():
+            report.warn(image, "no image file (the agent has no camera in this frame)")
+            continue
+        counts.cameras += 1
+        intrinsic = p[f"{side}_intrinsic"]
+        try:
+            calib = read_json(intrinsic)
+            finite_array(intrinsic, require_key(intrinsic, calib, "cam_K"), (3, 3), "cam_K")
+        except DataFormatError as exc:
+            report.error(exc)
+        try:
+            read_calib(p[f"{side}_lidar_to_camera"])
+        except DataFormatError as exc:
+            report.error(exc)
+        if not report.quick:
+            try:
+                read_image(image)
+            except DataFormatError as exc:
+                report.error(exc)
