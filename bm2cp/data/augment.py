@@ -5,7 +5,8 @@ and applied to *every* agent in its own LiDAR frame:
 
 - points ``p <- G p``; own boxes and GT boxes: centre ``c <- G c``, sizes ``* s``, yaw ``-> theta -/+ yaw``;
 - camera extrinsics ``cam_to_lidar <- G @ cam_to_lidar`` (images, intrinsics and depth maps are untouched);
-- pairwise transforms ``to_ego <- G @ to_ego @ inv(G)``; LiDAR poses ``lidar_pose <- lidar_pose @ inv(G)``.
+- pairwise transforms ``to_ego <- G @ to_ego @ inv(G)``; LiDAR poses ``lidar_pose <- lidar_pose @ inv(G)`` (the
+  world frame itself is not augmented, so ``vehicle_pose``, body -> world, is unchanged).
 
 Why this is consistent (also for a flip, det G = -1, and for a scale): each agent's augmented frame is the image of
 its old frame under the same map ``G``. A collaborator point ``p`` lands in the ego frame at ``T p`` before; after,

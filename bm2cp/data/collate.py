@@ -27,7 +27,10 @@ def _points_tensor(agent: AgentFrame, where: str) -> torch.Tensor | None:
     pts = np.asarray(agent.points)
     if pts.ndim != 2 or pts.shape[1] != 4:
         raise ValueError(f"{where}: points must have shape (N, 4), got {pts.shape}")
-    return torch.from_numpy(np.ascontiguousarray(pts, dtype=np.float32))
+    pts = np.ascontiguousarray(pts, dtype=np.float32)
+    if not pts.flags.writeable:  # torch cannot share a read-only buffer safely
+        pts = pts.copy()
+    return torch.from_numpy(pts)
 
 
 def _camera_batch(agents: list[AgentFrame], image_hw: tuple[int, int] | None,

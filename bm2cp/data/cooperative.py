@@ -22,6 +22,8 @@ Choices (the field's conventions, OpenCOOD family, where the paper is silent):
 - Sensors: :class:`~bm2cp.data.sensors.SensorSetting` removes modalities; a collaborator left without any sensor is
   dropped. The ego is never dropped (the sample is defined in its frame, and it receives even when it senses
   nothing), so a model must accept an ego with ``has_lidar = has_camera = False``.
+- ``agents[k].lidar_pose`` stays the clean (GT) pose, for evaluation and pictures; a model must relate agents only
+  through ``to_ego`` (what they share), or it would see through the localization noise.
 - Random ego (training): drawn uniformly among the vehicles (not roadside units, as in the benchmarks where the ego
   is a vehicle) that keep a sensor as ego; among all agents when no vehicle qualifies.
 """

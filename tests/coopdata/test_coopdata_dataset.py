@@ -74,11 +74,14 @@ def test_modalities_and_image_resize():
         CooperativeDataset(reader=r, split="train", config=CooperativeConfig(), modalities="radar")
 
 
-def test_error_names_the_frame():
+def test_error_names_the_frame_also_from_a_worker():
     ds = dataset(reader=reader(fail_at=("a", 12)))
     with pytest.raises(SampleError, match=r"scenario 'a', frame 12 \(item 2\).*corrupt point cloud") as info:
         ds[2]
     assert isinstance(info.value.__cause__, ValueError)
+    loader = DataLoader(ds, batch_size=1, num_workers=1, collate_fn=Collator(), sampler=[2])
+    with pytest.raises(SampleError, match=r"scenario 'a', frame 12"):
+        next(iter(loader))
 
 
 def test_collate_shapes_and_validity():
