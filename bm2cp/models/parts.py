@@ -141,10 +141,13 @@ class CameraFeatures(AgentFeatures):
         depth_logits: optional (A_tot, N_cam, D, h, w) per-pixel depth-bin logits of the encoder's feature
             resolution (for a depth loss / visualisation); ``None`` for encoders without explicit depth.
         depth_bins: optional (D + 1,) bin edges in metres along the camera z axis.
+        messages: per sample, messages the encoder exchanged between agents (e.g. cooperative depth); the
+            detector adds them to :attr:`ModelOutput.messages`. Empty when the encoder sends nothing.
     """
 
     depth_logits: torch.Tensor | None = None
     depth_bins: torch.Tensor | None = None
+    messages: list[list[Message]] = field(default_factory=list)
 
 
 @dataclass
@@ -210,15 +213,14 @@ class ModelOutput:
             before fusion: late fusion's detections, Where2comm's confidence source.
         messages: per sample, what its collaborators sent the ego (BEV cells, points or boxes).
         comm_mask: optional (A_tot, 1, ny, nx) selected-cell mask of feature communication (for pictures).
-        aux_losses: extra weighted scalar losses computed by parts (e.g. a camera depth loss), added to the
-            total by ``loss``.
+        camera: the camera encoder's output when the model has one (depth logits for a depth loss).
     """
 
     head: HeadOutput | None
     messages: list[list[Message]]
     agent_head: HeadOutput | None = None
     comm_mask: torch.Tensor | None = None
-    aux_losses: dict[str, torch.Tensor] = field(default_factory=dict)
+    camera: CameraFeatures | None = None
 
 
 @dataclass
@@ -330,7 +332,14 @@ class DetectionHead(nn.Module, abc.ABC):
     ``forward(bev (N, C, ny, nx), grid)`` -> :class:`HeadOutput`; ``loss(out, gt_boxes)`` with N GT tensors
     (M_n, 7) in the frame of the maps -> :class:`LossOutput`; ``decode(out)`` -> N :class:`Detections`
     (score threshold, rotated NMS, range filter) in the frame of the maps.
+
+    Attributes: ``grid`` (the grid of its maps), ``nms_iou`` and ``max_detections`` (reused by late fusion's
+    merge of received boxes).
     """
+
+    grid: BEVGridSpec
+    nms_iou: float
+    max_detections: int
 
     @abc.abstractmethod
     def forward(self, bev: torch.Tensor, grid: BEVGridSpec) -> HeadOutput: ...
@@ -340,6 +349,17 @@ class DetectionHead(nn.Module, abc.ABC):
 
     @abc.abstractmethod
     def decode(self, out: HeadOutput) -> list[Detections]: ...
+
+
+class AuxiliaryLoss(nn.Module, abc.ABC):
+    """An extra training loss next to the head's (e.g. BM2CP's depth loss).
+
+    ``forward(output, batch)`` -> name -> weighted scalar loss; the detector adds them to the total and logs
+    each under its name.
+    """
+
+    @abc.abstractmethod
+    def forward(self, output: ModelOutput, batch: Batch) -> dict[str, torch.Tensor]: ...
 
 
 def split_by_sample(x: torch.Tensor, record_len: torch.Tensor) -> list[torch.Tensor]:
@@ -355,6 +375,7 @@ def sample_offsets(record_len: torch.Tensor) -> list[int]:
 
 __all__ = [
     "AgentFeatures",
+    "AuxiliaryLoss",
     "BEVBackbone",
     "BEVGridSpec",
     "CameraEncoder",

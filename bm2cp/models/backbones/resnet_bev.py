@@ -1,0 +1,127 @@
+"""ResNet BEV backbone of the PointPillars family (OpenCOOD's ``ResNetBEVBackbone`` + shrink header).
+
+Stages of ResNet basic blocks (the first block of a stage strides), each stage's output upsampled by a
+transposed conv to a common resolution and concatenated, then an optional shrink header (two convs with
+ReLU, as OpenCOOD's ``DownsampleConv``). Field configuration: layers [3, 4, 5], strides [2, 2, 2], filters
+[64, 128, 256], upsample strides [1, 2, 4] to 128 each (384), shrink 384 -> 256 with 3x3 convs: output
+stride 2 of the pillar grid.
+"""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from bm2cp.models.parts import AgentFeatures, BEVBackbone
+
+
+def _bn(c: int) -> nn.BatchNorm2d:
+    return nn.BatchNorm2d(c, eps=1e-3, momentum=0.01)
+
+
+class BasicBlock(nn.Module):
+    """ResNet basic block: two 3x3 conv + BN, identity (or 1x1 strided projection) shortcut."""
+
+    def __init__(self, *, c_in: int, c_out: int, stride: int) -> None:
+        super().__init__()
+        self.conv1 = nn.Conv2d(c_in, c_out, 3, stride=stride, padding=1, bias=False)
+        self.bn1 = _bn(c_out)
+        self.conv2 = nn.Conv2d(c_out, c_out, 3, padding=1, bias=False)
+        self.bn2 = _bn(c_out)
+        self.shortcut = (
+            nn.Identity()
+            if stride == 1 and c_in == c_out
+            else nn.Sequential(nn.Conv2d(c_in, c_out, 1, stride=stride, bias=False), _bn(c_out))
+        )
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        y = torch.relu(self.bn1(self.conv1(x)))
+        y = self.bn2(self.conv2(y))
+        return torch.relu(y + self.shortcut(x))
+
+
+class ResNetBEVBackbone(BEVBackbone):
+    """(A, C_in, ny, nx) -> (A, C_out, ny / s, nx / s), s = the common output stride.
+
+    Args:
+        in_channels: channels of the input BEV map.
+        layers, strides, filters: blocks, first-block stride and width of each stage.
+        upsample_strides, upsample_filters: per stage, the transposed-conv upsampling factor and width; every
+            stage must land on the same resolution (cumulative stride / upsample stride equal for all).
+        shrink_channels: width of the shrink header (None: no header, output = sum of upsample filters).
+        shrink_kernel: kernel of the shrink header's convs (3 in the field's configuration).
+    """
+
+    def __init__(
+        self,
+        *,
+        in_channels: int,
+        layers: Sequence[int] = (3, 4, 5),
+        strides: Sequence[int] = (2, 2, 2),
+        filters: Sequence[int] = (64, 128, 256),
+        upsample_strides: Sequence[int] = (1, 2, 4),
+        upsample_filters: Sequence[int] = (128, 128, 128),
+        shrink_channels: int | None = 256,
+        shrink_kernel: int = 3,
+    ) -> None:
+        super().__init__()
+        n = len(layers)
+        if not (len(strides) == len(filters) == len(upsample_strides) == len(upsample_filters) == n):
+            raise ValueError("layers, strides, filters, upsample_strides, upsample_filters need equal lengths")
+        cum, out_strides = 1, []
+        for s, u in zip(strides, upsample_strides):
+            cum *= s
+            if cum % u:
+                raise ValueError(f"stage stride {cum} is not divisible by its upsample stride {u}")
+            out_strides.append(cum // u)
+        if len(set(out_strides)) != 1:
+            raise ValueError(f"stages do not meet at one resolution: output strides {out_strides}")
+        self.stride = out_strides[0]
+        self.stages = nn.ModuleList()
+        self.deblocks = nn.ModuleList()
+        c = in_channels
+        for nb, s, f, u, uf in zip(layers, strides, filters, upsample_strides, upsample_filters):
+            blocks = [BasicBlock(c_in=c, c_out=f, stride=s)] + [BasicBlock(c_in=f, c_out=f, stride=1) for _ in range(nb - 1)]
+            self.stages.append(nn.Sequential(*blocks))
+            self.deblocks.append(
+                nn.Sequential(nn.ConvTranspose2d(f, uf, u, stride=u, bias=False), _bn(uf), nn.ReLU(inplace=True))
+            )
+            c = f
+        c_cat = sum(upsample_filters)
+        if shrink_channels is None:
+            self.shrink: nn.Module = nn.Identity()
+            self.out_channels = c_cat
+        else:
+            pad = shrink_kernel // 2
+            self.shrink = nn.Sequential(
+                nn.Conv2d(c_cat, shrink_channels, shrink_kernel, padding=pad),
+                nn.ReLU(inplace=True),
+                nn.Conv2d(shrink_channels, shrink_channels, shrink_kernel, padding=pad),
+                nn.ReLU(inplace=True),
+            )
+            self.out_channels = shrink_channels
+
+    def forward_maps(self, x: torch.Tensor) -> torch.Tensor:
+        """The network on a plain (N, C_in, ny, nx) tensor."""
+        ups = []
+        for stage, deblock in zip(self.stages, self.deblocks):
+            x = stage(x)
+            ups.append(deblock(x))
+        return self.shrink(torch.cat(ups, dim=1))
+
+    def forward(self, features: AgentFeatures) -> AgentFeatures:
+        s = self.stride
+        pool = (lambda t: t) if s == 1 else (lambda t: F.max_pool2d(t, s))
+        modality = None
+        if features.modality is not None:
+            modality = pool(features.modality.float()).long()
+        return AgentFeatures(
+            bev=self.forward_maps(features.bev),
+            grid=features.grid.downsample(s),
+            valid=features.valid,
+            occupancy=pool(features.occupancy),
+            modality=modality,
+        )

@@ -1,0 +1,92 @@
+"""Where2comm spatial-confidence communication (Hu et al., NeurIPS 2022).
+
+Confidence map: the per-agent detection head's sigmoid classification score, max over anchors, of each
+agent's own features (given by the detector), optionally smoothed by a normalised Gaussian kernel
+(Where2comm: 5 x 5, sigma 1). A collaborator sends the cells with confidence > ``threshold`` (0.01) at test
+time; in training a random top-K (K ~ U(0, 1) * cells per agent, as the authors' code) so the fusion learns
+from every sparsity level. The ego sends nothing and fuses all its own cells; an agent without valid
+features sends nothing. Selection is a hard mask (no gradient through it, as in Where2comm).
+Choice: single-scale selection on the backbone output, the configuration of Where2comm without its
+multi-scale option.
+"""
+
+from __future__ import annotations
+
+
+import torch
+import torch.nn.functional as F
+
+from bm2cp.models.comm.message import Message, pack_bev
+from bm2cp.models.parts import AgentFeatures, CommOutput, Communication, sample_offsets
+
+
+def gaussian_kernel(size: int, sigma: float) -> torch.Tensor:
+    """(1, 1, size, size) float32 Gaussian summing to 1."""
+    r = torch.arange(size, dtype=torch.float64) - (size - 1) / 2
+    g = torch.exp(-(r[:, None] ** 2 + r[None, :] ** 2) / (2 * sigma * sigma))
+    return (g / g.sum()).float().view(1, 1, size, size)
+
+
+class Where2commCommunication(Communication):
+    """Confidence-thresholded sparse BEV messages.
+
+    Args:
+        threshold: test-time confidence threshold (0.01).
+        smooth_kernel: Gaussian kernel size for the confidence map (0 or 1: no smoothing).
+        smooth_sigma: its standard deviation in cells.
+        random_topk_train: in training, select a random top-K instead of thresholding.
+    """
+
+    needs_confidence = True
+
+    def __init__(
+        self, *, threshold: float = 0.01, smooth_kernel: int = 5, smooth_sigma: float = 1.0,
+        random_topk_train: bool = True,
+    ) -> None:
+        super().__init__()
+        self.threshold = threshold
+        self.random_topk_train = random_topk_train
+        self.smooth_kernel = smooth_kernel if smooth_kernel and smooth_kernel > 1 else 0
+        if self.smooth_kernel:
+            self.register_buffer("kernel", gaussian_kernel(smooth_kernel, smooth_sigma), persistent=False)
+
+    def selection(self, confidence: torch.Tensor) -> torch.Tensor:
+        """(A, 1, H, W) confidence -> (A, 1, H, W) float {0, 1} cells to send (before ego / validity rules)."""
+        conf = confidence.detach()
+        if self.smooth_kernel:
+            conf = F.conv2d(conf, self.kernel.to(conf.dtype), padding=self.smooth_kernel // 2)
+        a, _, h, w = conf.shape
+        if self.training and self.random_topk_train:
+            k = (torch.rand(a, device=conf.device) * (h * w)).long()
+            order = torch.argsort(conf.view(a, -1), dim=1, descending=True)
+            rank = torch.empty_like(order).scatter_(1, order, torch.arange(h * w, device=conf.device).expand(a, -1))
+            return (rank < k[:, None]).to(conf.dtype).view(a, 1, h, w)
+        return (conf > self.threshold).to(conf.dtype)
+
+    def forward(
+        self,
+        features: AgentFeatures,
+        *,
+        record_len: torch.Tensor,
+        to_ego: torch.Tensor,
+        confidence: torch.Tensor | None,
+    ) -> CommOutput:
+        if confidence is None:
+            raise ValueError("Where2comm communication needs the per-agent confidence maps")
+        sel = self.selection(confidence) * features.valid.to(confidence.dtype).view(-1, 1, 1, 1)
+        offsets = sample_offsets(record_len)
+        sel[offsets] = 1.0
+        messages: list[list[Message]] = []
+        valid = features.valid.tolist()
+        for start, n in zip(offsets, record_len.tolist()):
+            messages.append(
+                [
+                    pack_bev(sender=j, receiver=0, features=features.bev[start + j], mask=sel[start + j],
+                             transform=to_ego[start + j].float())
+                    for j in range(1, int(n))
+                    if valid[start + j]
+                ]
+            )
+        return CommOutput(mask=sel, messages=messages)
+
+

@@ -1,0 +1,118 @@
+"""Typed settings of the PointPillars-family detectors, read from ``bm2cp/configs/models/pointpillars_<scale>.yaml``.
+
+Two scales: ``full`` is REFERENCES.md section 4 (OPV2V range at 0.4 m pillars, ResNet [3, 4, 5] backbone,
+head at stride 2, i.e. 0.8 m anchors); ``lite`` is the CPU scale of interfaces.md (0.8 m pillars, 128 x 64)
+with a narrower backbone whose output keeps stride 1, so that the head (and the collaborative fusion) work
+on the same 0.8 m cells as ``full`` and anchor assignment sees the same number of positives per object.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+from bm2cp.config import config_from_dict, read_yaml_mapping
+from bm2cp.errors import ConfigError
+from bm2cp.models.parts import BEVGridSpec
+
+CONFIG_DIR = Path(__file__).resolve().parent.parent / "configs" / "models"
+SCALES = ("lite", "full")
+
+
+@dataclass(kw_only=True)
+class GridConfig:
+    pc_range: list[float] = field(default_factory=lambda: [-51.2, -25.6, -3.0, 51.2, 25.6, 1.0])
+    voxel_size: list[float] = field(default_factory=lambda: [0.8, 0.8, 4.0])
+
+    def spec(self) -> BEVGridSpec:
+        try:
+            return BEVGridSpec(pc_range=tuple(self.pc_range), voxel_size=tuple(self.voxel_size))
+        except ValueError as exc:
+            raise ConfigError(f"grid: {exc}") from None
+
+
+@dataclass(kw_only=True)
+class PillarConfig:
+    channels: int = 64
+    max_points: int = 32
+    max_pillars_train: int = 32000
+    max_pillars_test: int = 70000
+    sample_train: Literal["first", "random"] = "first"
+
+
+@dataclass(kw_only=True)
+class BackboneConfig:
+    layers: list[int] = field(default_factory=lambda: [3, 4, 5])
+    strides: list[int] = field(default_factory=lambda: [2, 2, 2])
+    filters: list[int] = field(default_factory=lambda: [64, 128, 256])
+    upsample_strides: list[int] = field(default_factory=lambda: [1, 2, 4])
+    upsample_filters: list[int] = field(default_factory=lambda: [128, 128, 128])
+    shrink_channels: int | None = 256
+    shrink_kernel: int = 3
+
+
+@dataclass(kw_only=True)
+class HeadConfig:
+    anchor_size: list[float] = field(default_factory=lambda: [3.9, 1.6, 1.56])
+    anchor_z: float = -1.0
+    anchor_yaws_deg: list[float] = field(default_factory=lambda: [0.0, 90.0])
+    pos_iou: float = 0.6
+    neg_iou: float = 0.45
+    use_direction: bool = True
+    dir_offset: float = math.pi / 4
+    focal_alpha: float = 0.25
+    focal_gamma: float = 2.0
+    smooth_l1_beta: float = 1.0 / 9.0
+    cls_weight: float = 1.0
+    reg_weight: float = 2.0
+    dir_weight: float = 0.2
+    score_threshold: float = 0.2
+    nms_iou: float = 0.15
+    max_detections: int = 100
+    pre_nms_max: int = 1000
+
+
+@dataclass(kw_only=True)
+class CommConfig:
+    """Where2comm selection (threshold 0.01 at test, random top-K in training, 5x5 sigma-1 smoothing)."""
+
+    threshold: float = 0.01
+    smooth_kernel: int = 5
+    smooth_sigma: float = 1.0
+    random_topk_train: bool = True
+
+
+@dataclass(kw_only=True)
+class FusionConfig:
+    attention_heads: int = 4
+
+
+@dataclass(kw_only=True)
+class DetectorConfig:
+    scale: Literal["lite", "full"] = "lite"
+    grid: GridConfig = field(default_factory=GridConfig)
+    pillars: PillarConfig = field(default_factory=PillarConfig)
+    backbone: BackboneConfig = field(default_factory=BackboneConfig)
+    head: HeadConfig = field(default_factory=HeadConfig)
+    comm: CommConfig = field(default_factory=CommConfig)
+    fusion: FusionConfig = field(default_factory=FusionConfig)
+
+
+def _merge(base: dict, over: dict) -> dict:
+    out = dict(base)
+    for k, v in over.items():
+        out[k] = _merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out
+
+
+def detector_config(params: dict[str, Any] | None = None) -> DetectorConfig:
+    """The scale's YAML preset (``params["scale"]``, default ``lite``) with ``params`` merged over it."""
+    params = dict(params or {})
+    scale = params.get("scale", "lite")
+    if scale not in SCALES:
+        raise ConfigError(f"model.params.scale: {scale!r} is not one of {list(SCALES)}")
+    path = CONFIG_DIR / f"pointpillars_{scale}.yaml"
+    base = read_yaml_mapping(path)
+    return config_from_dict(DetectorConfig, _merge(base, params), source=str(path))

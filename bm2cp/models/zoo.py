@@ -1,0 +1,182 @@
+"""Named model builders: every method is a composition of shared parts.
+
+``@register("name")`` marks a builder ``fn(params: dict) -> nn.Module``; ``build_model(name, params)`` calls it.
+Builders of this module are the LiDAR baselines on PointPillars (``params``: ``scale`` = ``lite`` | ``full``
+plus overrides of :class:`~bm2cp.models.config.DetectorConfig`). Builders in other modules of
+``bm2cp.models`` named ``bm2cp_*`` (BM2CP and its variants) register themselves the same way and are
+imported on the first lookup.
+
+Methods here: ``no_fusion``, ``late``, ``early``, ``fcooper`` (alias ``max``), ``concat``, ``attention``,
+``where2comm``.
+"""
+
+from __future__ import annotations
+
+import importlib
+import math
+import pkgutil
+from typing import Any, Callable
+
+from torch import nn
+
+from bm2cp.errors import ConfigError
+from bm2cp.models.backbones.resnet_bev import ResNetBEVBackbone
+from bm2cp.models.comm.dense import DenseCommunication
+from bm2cp.models.comm.where2comm import Where2commCommunication
+from bm2cp.models.config import DetectorConfig, detector_config
+from bm2cp.models.detector import CollaborativeDetector, ShareLevel
+from bm2cp.models.fusion.attention import AttentionFusion
+from bm2cp.models.fusion.collab import ConcatFusion, MaxFusion
+from bm2cp.models.heads.anchor_head import AnchorHead
+from bm2cp.models.lidar.pillars import PillarEncoder
+from bm2cp.models.parts import BEVGridSpec, CollabFusion, Communication
+
+Builder = Callable[[dict[str, Any]], nn.Module]
+_BUILDERS: dict[str, Builder] = {}
+
+
+def register(name: str) -> Callable[[Builder], Builder]:
+    """Decorator adding a builder under ``name`` (a second builder of the same name is an error)."""
+
+    def deco(fn: Builder) -> Builder:
+        if name in _BUILDERS and _BUILDERS[name] is not fn:
+            raise ValueError(f"model {name!r} is registered twice")
+        _BUILDERS[name] = fn
+        return fn
+
+    return deco
+
+
+def _import_builder_modules() -> None:
+    import bm2cp.models as pkg
+
+    for info in pkgutil.iter_modules(pkg.__path__):
+        if info.name.startswith("bm2cp_"):
+            importlib.import_module(f"bm2cp.models.{info.name}")
+
+
+def available_models() -> list[str]:
+    """Names of every registered method."""
+    _import_builder_modules()
+    return sorted(_BUILDERS)
+
+
+def build_model(name: str, params: dict[str, Any] | None = None) -> nn.Module:
+    """The model ``name`` built from ``params``; unknown names or bad parameters raise ConfigError."""
+    if name not in _BUILDERS:
+        _import_builder_modules()
+    if name not in _BUILDERS:
+        raise ConfigError(f"model.name: unknown model {name!r}; known: {sorted(_BUILDERS)}")
+    return _BUILDERS[name](dict(params or {}))
+
+
+# ---------------------------------------------------------------------------------------- shared part sets
+def pillar_encoder(cfg: DetectorConfig) -> PillarEncoder:
+    p = cfg.pillars
+    return PillarEncoder(
+        grid=cfg.grid.spec(), out_channels=p.channels, max_points=p.max_points,
+        max_pillars_train=p.max_pillars_train, max_pillars_test=p.max_pillars_test, sample_train=p.sample_train,
+    )
+
+
+def bev_backbone(cfg: DetectorConfig, *, in_channels: int) -> ResNetBEVBackbone:
+    b = cfg.backbone
+    try:
+        return ResNetBEVBackbone(
+            in_channels=in_channels, layers=b.layers, strides=b.strides, filters=b.filters,
+            upsample_strides=b.upsample_strides, upsample_filters=b.upsample_filters,
+            shrink_channels=b.shrink_channels, shrink_kernel=b.shrink_kernel,
+        )
+    except ValueError as exc:
+        raise ConfigError(f"backbone: {exc}") from None
+
+
+def anchor_head(cfg: DetectorConfig, *, in_channels: int, grid: BEVGridSpec) -> AnchorHead:
+    h = cfg.head
+    return AnchorHead(
+        in_channels=in_channels, grid=grid, anchor_size=h.anchor_size, anchor_z=h.anchor_z,
+        anchor_yaws=[math.radians(a) for a in h.anchor_yaws_deg], pos_iou=h.pos_iou, neg_iou=h.neg_iou,
+        use_direction=h.use_direction, dir_offset=h.dir_offset, focal_alpha=h.focal_alpha,
+        focal_gamma=h.focal_gamma, smooth_l1_beta=h.smooth_l1_beta, cls_weight=h.cls_weight,
+        reg_weight=h.reg_weight, dir_weight=h.dir_weight, score_threshold=h.score_threshold, nms_iou=h.nms_iou,
+        max_detections=h.max_detections, pre_nms_max=h.pre_nms_max,
+    )
+
+
+def where2comm_communication(cfg: DetectorConfig) -> Where2commCommunication:
+    c = cfg.comm
+    return Where2commCommunication(
+        threshold=c.threshold, smooth_kernel=c.smooth_kernel, smooth_sigma=c.smooth_sigma,
+        random_topk_train=c.random_topk_train,
+    )
+
+
+def pointpillars(
+    params: dict[str, Any],
+    *,
+    share: ShareLevel,
+    communication: Callable[[DetectorConfig], Communication] | None = None,
+    fusion: Callable[[DetectorConfig, int], CollabFusion] | None = None,
+) -> CollaborativeDetector:
+    """A PointPillars detector with the given collaboration parts."""
+    cfg = detector_config(params)
+    encoder = pillar_encoder(cfg)
+    backbone = bev_backbone(cfg, in_channels=encoder.out_channels)
+    head_grid = encoder.grid.downsample(backbone.stride)
+    c = backbone.out_channels
+    try:
+        fuse = None if fusion is None else fusion(cfg, c)
+    except ValueError as exc:
+        raise ConfigError(f"fusion: {exc}") from None
+    return CollaborativeDetector(
+        lidar_encoder=encoder, backbone=backbone, head=anchor_head(cfg, in_channels=c, grid=head_grid),
+        share=share, communication=None if communication is None else communication(cfg), fusion=fuse,
+    )
+
+
+# ------------------------------------------------------------------------------------------------ methods
+@register("no_fusion")
+def no_fusion(params: dict[str, Any]) -> CollaborativeDetector:
+    """Ego only: no communication."""
+    return pointpillars(params, share="none")
+
+
+@register("late")
+def late(params: dict[str, Any]) -> CollaborativeDetector:
+    """Late fusion: boxes sent and merged with rotated NMS in the ego frame."""
+    return pointpillars(params, share="boxes")
+
+
+@register("early")
+def early(params: dict[str, Any]) -> CollaborativeDetector:
+    """Early fusion: raw points sent, merged in the ego frame and voxelised once."""
+    return pointpillars(params, share="points")
+
+
+@register("fcooper")
+@register("max")
+def fcooper(params: dict[str, Any]) -> CollaborativeDetector:
+    """F-Cooper: dense BEV features, element-wise max fusion."""
+    return pointpillars(params, share="features", communication=lambda cfg: DenseCommunication(),
+                        fusion=lambda cfg, c: MaxFusion(channels=c))
+
+
+@register("concat")
+def concat(params: dict[str, Any]) -> CollaborativeDetector:
+    """Dense BEV features, [ego, max of collaborators] concatenated and mixed by a 1x1 conv."""
+    return pointpillars(params, share="features", communication=lambda cfg: DenseCommunication(),
+                        fusion=lambda cfg, c: ConcatFusion(channels=c))
+
+
+@register("attention")
+def attention(params: dict[str, Any]) -> CollaborativeDetector:
+    """Dense BEV features, per-cell multi-head attention across agents (OpenCOOD AttFusion, learned)."""
+    return pointpillars(params, share="features", communication=lambda cfg: DenseCommunication(),
+                        fusion=lambda cfg, c: AttentionFusion(channels=c, heads=cfg.fusion.attention_heads))
+
+
+@register("where2comm")
+def where2comm(params: dict[str, Any]) -> CollaborativeDetector:
+    """Where2comm: confidence-selected sparse BEV cells, attention fusion."""
+    return pointpillars(params, share="features", communication=where2comm_communication,
+                        fusion=lambda cfg, c: AttentionFusion(channels=c, heads=cfg.fusion.attention_heads))
