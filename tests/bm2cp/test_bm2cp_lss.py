@@ -73,7 +73,7 @@ def test_invalid_cameras_contribute_nothing():
     assert torch.allclose(a.bev, b.bev) and torch.equal(a.occupancy, b.occupancy)
     assert torch.all(a.depth_source[1, 1] == 0)
     h, w = a.depth_logits.shape[-2:]
-    to_agent1 = [m for m in a.depth_messages[0] if m.receiver == 1]
+    to_agent1 = [m for m in a.messages[0] if m.receiver == 1]
     assert to_agent1 and all(bool(torch.all(m.indices // (h * w) == 0)) for m in to_agent1)  # nothing for camera 1
     # No agent without any valid camera is marked valid; a batch with no camera gives zero maps.
     batch.cameras.valid[1] = False

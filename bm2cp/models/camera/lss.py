@@ -12,13 +12,14 @@ Occupancy (what makes a cell a "camera voxel" for the modal fusion): a cell is o
 probability mass splatted into it exceeds ``occupancy_eps``; with a one-hot depth, only the projected bin's cell
 receives mass. Invalid cameras (``CameraBatch.valid`` False) are not encoded at all.
 
-Depth loss (absent from the authors' release): cross entropy of the predicted logits against the target bins of
-:class:`CooperativeDepthResult` on the pixels that have one, averaged over them.
+The depth-loss targets (:class:`CooperativeDepthResult` ``target``) travel with the features; the loss itself is
+:class:`bm2cp.models.camera.depth_loss.DepthLoss`. The depth messages of the cooperative depth are the features'
+``messages`` (the detector adds them to the model output).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import torch
 import torch.nn.functional as F
@@ -28,7 +29,6 @@ from bm2cp.models.camera.depth_bins import BinMode, DepthBins
 from bm2cp.models.camera.frustum import frustum_points
 from bm2cp.models.camera.image_encoder import ImageEncoder
 from bm2cp.models.camera.splat import BEVGrid, splat_to_bev
-from bm2cp.models.comm.message import Message
 from bm2cp.models.depth.cooperative import CooperativeDepth, DepthMode, ShareWith
 from bm2cp.models.parts import BEVGridSpec, CameraEncoder, CameraFeatures
 
@@ -39,13 +39,12 @@ class BM2CPCameraFeatures(CameraFeatures):
 
     Attributes:
         depth_source: optional (A_tot, N_cam, h, w) int8 per-pixel source (0 predicted, 1 own, 2 nearby).
-        depth_loss: scalar depth classification loss (0 with the graph kept when no pixel has a target).
-        depth_messages: per sample, the depth messages exchanged inside it.
+        depth_target: optional (A_tot, N_cam, h, w) int64 depth-loss target bin, -1 where none (and on invalid
+            cameras, whose ``depth_logits`` are zeros).
     """
 
     depth_source: torch.Tensor | None = None
-    depth_loss: torch.Tensor | None = None
-    depth_messages: list[list[Message]] = field(default_factory=list)
+    depth_target: torch.Tensor | None = None
 
 
 class LiftSplatEncoder(CameraEncoder):
@@ -101,8 +100,7 @@ class LiftSplatEncoder(CameraEncoder):
             valid=torch.zeros(a_tot, dtype=torch.bool, device=device),
             occupancy=torch.zeros(a_tot, 1, ny, nx, device=device),
             depth_bins=self.bins.edges,
-            depth_loss=torch.zeros((), device=device),
-            depth_messages=[[] for _ in range(batch.batch_size)],
+            messages=[[] for _ in range(batch.batch_size)],
         )
 
     def forward(self, batch: Batch) -> BM2CPCameraFeatures:
@@ -125,7 +123,6 @@ class LiftSplatEncoder(CameraEncoder):
             image_size=(height, width), feature_size=(h, w), stride=stride,
         )
         proj = coop.bins.reshape(a_tot * n_cam, h, w).index_select(0, sel)  # (M, h, w)
-        target = coop.target.reshape(a_tot * n_cam, h, w).index_select(0, sel)
 
         prob = torch.softmax(logits, dim=1)
         one_hot = F.one_hot(proj.clamp(min=0), self.bins.num_bins).permute(0, 3, 1, 2).to(prob.dtype)
@@ -145,8 +142,8 @@ class LiftSplatEncoder(CameraEncoder):
             depth_logits=full_logits.view(a_tot, n_cam, *logits.shape[1:]),
             depth_bins=self.bins.edges,
             depth_source=coop.source,
-            depth_loss=self.depth_loss(logits, target),
-            depth_messages=coop.messages,
+            depth_target=torch.where(valid[:, :, None, None], coop.target, torch.full_like(coop.target, -1)),
+            messages=coop.messages,
         )
 
     def _lift_splat(
@@ -189,11 +186,3 @@ class LiftSplatEncoder(CameraEncoder):
             z_range=self.z_range,
         )
         return bev, mass
-
-    def depth_loss(self, logits: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
-        """Mean cross entropy of logits (M, D, h, w) on pixels with target (M, h, w) >= 0 (0 when none)."""
-        has = target >= 0
-        if not bool(has.any()):
-            return logits.sum() * 0.0
-        flat = logits.permute(0, 2, 3, 1)[has]
-        return F.cross_entropy(flat, target[has])

@@ -1,0 +1,31 @@
+# BM2CP at the paper's scale: overlays pointpillars_full.yaml (OPV2V range, 0.4 m pillars, 64 channels, ResNet
+# [3, 4, 5] backbone, head at stride 2). Camera (REFERENCES.md section 5): stride-8 encoder trained from scratch,
+# 48 LID bins over [2, 50] m (DAIR: num_bins 98, d_max 100), one camera Z cell over z -10..10 m.
+scale: full
+camera:
+  enabled: true
+  num_bins: 48
+  d_min: 2.0
+  d_max: 50.0
+  bin_mode: LID
+  widths: [64, 96, 128]
+  blocks_per_stage: 2
+  head_channels: 128
+  z_range: [-10.0, 10.0]
+  occupancy_eps: 0.01
+  depth_mode: all
+  share_depth_with: all
+  depth_loss_weight: 1.0
+modal:
+  strategy: biased
+  num_heads: 8
+  token_grid: [8, 32]      # LiDAR tokens of 24 x 22 pillars
+  filter_threshold: 0.5
+preference:
+  hybrid_threshold: 0.0
+  lidar_threshold: 0.5
+  camera_threshold: 0.5
+  normal_threshold: 0.5
+  no_hybrid_threshold: 0.5
+collab:
+  strategy: attention

@@ -1,0 +1,113 @@
+"""Typed settings of the BM2CP model (the zoo's ``params`` mapping), with the ablation switches of Table 3.
+
+The shared detector sections (grid, pillars, backbone, head, fusion) are DETECTOR's
+(:mod:`bm2cp.models.config`, preset ``pointpillars_<scale>.yaml``); ``bm2cp_<scale>.yaml`` overlays them and adds
+the BM2CP sections; ``params`` overlay both. ``scale``: ``lite`` (CPU) or ``full`` (the paper's settings,
+REFERENCES.md sections 4-5). Ablations: ``modal.strategy`` biased / equal / none (Table 3a),
+``camera.depth_mode`` none / ego / all (Table 3b), ``collab.strategy`` attention / max / concat (Table 3c).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+from bm2cp.config import config_from_dict, read_yaml_mapping
+from bm2cp.errors import ConfigError
+from bm2cp.models.config import CONFIG_DIR, SCALES, BackboneConfig, FusionConfig, GridConfig, HeadConfig, PillarConfig
+
+
+@dataclass(kw_only=True)
+class CameraSettings:
+    """Camera branch (Lift-Splat) and cooperative depth; its BEV channels are the pillars' channels.
+
+    ``enabled: false`` builds BM2CP without a camera encoder (every agent LiDAR-only, for comparisons).
+    """
+
+    enabled: bool = True
+    num_bins: int = 48
+    d_min: float = 2.0
+    d_max: float = 50.0
+    bin_mode: Literal["LID", "UD"] = "LID"
+    widths: tuple[int, ...] = (32, 64, 96)
+    blocks_per_stage: int = 1
+    head_channels: int = 64
+    z_range: tuple[float, float] = (-10.0, 10.0)
+    occupancy_eps: float = 0.01
+    depth_mode: Literal["none", "ego", "all"] = "all"
+    share_depth_with: Literal["all", "ego"] = "all"
+    depth_loss_weight: float = 1.0
+
+    def __post_init__(self) -> None:
+        if not 0.0 < self.d_min < self.d_max:
+            raise ConfigError(f"camera: need 0 < d_min < d_max, got {self.d_min}, {self.d_max}")
+        if self.num_bins < 2:
+            raise ConfigError(f"camera.num_bins: {self.num_bins} must be >= 2")
+        if self.depth_loss_weight < 0:
+            raise ConfigError(f"camera.depth_loss_weight: {self.depth_loss_weight} must be >= 0")
+
+
+@dataclass(kw_only=True)
+class ModalSettings:
+    """Modal fusion strategy and the camera-voxel filter's attention."""
+
+    strategy: Literal["biased", "equal", "none"] = "biased"
+    num_heads: int = 4
+    token_grid: tuple[int, int] = (8, 16)
+    filter_threshold: float = 0.5
+
+
+@dataclass(kw_only=True)
+class PreferenceSettings:
+    """Preference-map thresholds (paper: 0 for hybrid cells, 0.5 otherwise and for agents without hybrid cells)."""
+
+    hybrid_threshold: float = 0.0
+    lidar_threshold: float = 0.5
+    camera_threshold: float = 0.5
+    normal_threshold: float = 0.5
+    no_hybrid_threshold: float = 0.5
+
+
+@dataclass(kw_only=True)
+class CollabSettings:
+    """Collaborative fusion in the ego frame (attention heads: ``fusion.attention_heads``)."""
+
+    strategy: Literal["attention", "max", "concat"] = "attention"
+
+
+@dataclass(kw_only=True)
+class BM2CPConfig:
+    """All BM2CP settings."""
+
+    scale: Literal["lite", "full"] = "lite"
+    grid: GridConfig = field(default_factory=GridConfig)
+    pillars: PillarConfig = field(default_factory=PillarConfig)
+    backbone: BackboneConfig = field(default_factory=BackboneConfig)
+    head: HeadConfig = field(default_factory=HeadConfig)
+    fusion: FusionConfig = field(default_factory=FusionConfig)
+    camera: CameraSettings = field(default_factory=CameraSettings)
+    modal: ModalSettings = field(default_factory=ModalSettings)
+    preference: PreferenceSettings = field(default_factory=PreferenceSettings)
+    collab: CollabSettings = field(default_factory=CollabSettings)
+
+
+def _merge(base: dict, over: dict) -> dict:
+    out = dict(base)
+    for k, v in over.items():
+        out[k] = _merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out
+
+
+def bm2cp_config(params: dict[str, Any] | None = None) -> BM2CPConfig:
+    """``pointpillars_<scale>.yaml`` (less its Where2comm ``comm`` section) < ``bm2cp_<scale>.yaml`` < ``params``."""
+    params = dict(params or {})
+    scale = params.get("scale", "lite")
+    if scale not in SCALES:
+        raise ConfigError(f"model.params.scale: {scale!r} is not one of {list(SCALES)}")
+    base = read_yaml_mapping(CONFIG_DIR / f"pointpillars_{scale}.yaml")
+    base.pop("comm", None)
+    path = CONFIG_DIR / f"bm2cp_{scale}.yaml"
+    data = _merge(_merge(base, read_yaml_mapping(path)), params)
+    return config_from_dict(BM2CPConfig, data, source=f"{path} + model.params")
+
+

@@ -1,0 +1,116 @@
+"""The BM2CP model in the zoo (``bm2cp``) and its Table 3 ablation variants, composed from shared parts.
+
+Composition (a :class:`CollaborativeDetector` with ``share="features"``)::
+
+    PointPillars (own frame) ─┐
+    LiftSplatEncoder ─────────┴─ BM2CPModalFusion ─ ResNet BEV backbone ─ PreferenceCommunication
+      (images + cooperative depth;       (biased / equal / none)              (preference map + confidence
+       depth messages between agents)                                          mask, sparse BEV messages)
+      ─ receive + warp into the ego frame ─ AttentionFusion / MaxFusion / ConcatFusion ─ AnchorHead
+
+The importance map of the preference mask is the shared detection head applied to every agent's own BEV (sigmoid,
+max over anchors). The loss is the head's detection loss on the fused ego map plus the depth classification loss
+(:class:`DepthLoss`). Every agent, ego or not, may lack its camera or its LiDAR: the parts take identity paths
+for what exists, so the same weights run every sensor combination without fine-tuning.
+
+``params`` (see :mod:`bm2cp.models.bm2cp_config`): ``scale`` (lite | full) plus overrides, e.g.
+``{"modal": {"strategy": "equal"}, "camera": {"depth_mode": "ego"}, "collab": {"strategy": "max"}}``. Named
+shortcuts for the ablations are registered too: ``bm2cp_modal_equal``, ``bm2cp_modal_none``,
+``bm2cp_depth_none``, ``bm2cp_depth_ego``, ``bm2cp_collab_max``, ``bm2cp_collab_concat``, ``bm2cp_lidar_only``.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from bm2cp.errors import ConfigError
+from bm2cp.models.bm2cp_config import BM2CPConfig, _merge, bm2cp_config
+from bm2cp.models.camera.depth_loss import DepthLoss
+from bm2cp.models.camera.lss import LiftSplatEncoder
+from bm2cp.models.comm.preference import PreferenceCommunication
+from bm2cp.models.config import DetectorConfig
+from bm2cp.models.detector import CollaborativeDetector
+from bm2cp.models.fusion.attention import AttentionFusion
+from bm2cp.models.fusion.collab import ConcatFusion, MaxFusion
+from bm2cp.models.fusion.modal_fusion import BM2CPModalFusion
+from bm2cp.models.parts import CollabFusion
+from bm2cp.models.zoo import anchor_head, bev_backbone, pillar_encoder, register
+
+
+def _collab(cfg: BM2CPConfig, channels: int) -> CollabFusion:
+    s = cfg.collab.strategy
+    if s == "attention":
+        return AttentionFusion(channels=channels, heads=cfg.fusion.attention_heads)
+    if s == "max":
+        return MaxFusion(channels=channels)
+    return ConcatFusion(channels=channels)
+
+
+def build_bm2cp_from_config(cfg: BM2CPConfig) -> CollaborativeDetector:
+    """The BM2CP detector of a resolved config."""
+    shared = DetectorConfig(
+        scale=cfg.scale, grid=cfg.grid, pillars=cfg.pillars, backbone=cfg.backbone, head=cfg.head, fusion=cfg.fusion
+    )
+    lidar = pillar_encoder(shared)
+    channels = lidar.out_channels
+    cam_cfg = cfg.camera
+    camera = None
+    try:
+        if cam_cfg.enabled:
+            camera = LiftSplatEncoder(
+                grid=lidar.grid, out_channels=channels, num_bins=cam_cfg.num_bins, d_min=cam_cfg.d_min,
+                d_max=cam_cfg.d_max, bin_mode=cam_cfg.bin_mode, widths=tuple(cam_cfg.widths),
+                blocks_per_stage=cam_cfg.blocks_per_stage, head_channels=cam_cfg.head_channels,
+                z_range=tuple(cam_cfg.z_range), depth_mode=cam_cfg.depth_mode,
+                share_depth_with=cam_cfg.share_depth_with, occupancy_eps=cam_cfg.occupancy_eps,
+            )
+        modal = BM2CPModalFusion(
+            channels=channels, strategy=cfg.modal.strategy, num_heads=cfg.modal.num_heads,
+            token_grid=tuple(cfg.modal.token_grid), filter_threshold=cfg.modal.filter_threshold,
+        )
+        backbone = bev_backbone(shared, in_channels=channels)
+        head_channels = backbone.out_channels
+        fusion = _collab(cfg, head_channels)
+    except ValueError as exc:
+        raise ConfigError(f"bm2cp: {exc}") from None
+    p = cfg.preference
+    comm = PreferenceCommunication(
+        hybrid_threshold=p.hybrid_threshold, lidar_threshold=p.lidar_threshold, camera_threshold=p.camera_threshold,
+        normal_threshold=p.normal_threshold, no_hybrid_threshold=p.no_hybrid_threshold,
+    )
+    use_depth_loss = camera is not None and cam_cfg.depth_loss_weight > 0
+    return CollaborativeDetector(
+        lidar_encoder=lidar,
+        camera_encoder=camera,
+        modal_fusion=modal,
+        backbone=backbone,
+        head=anchor_head(shared, in_channels=head_channels, grid=lidar.grid.downsample(backbone.stride)),
+        share="features",
+        communication=comm,
+        fusion=fusion,
+        aux_loss=DepthLoss(weight=cam_cfg.depth_loss_weight) if use_depth_loss else None,
+    )
+
+
+@register("bm2cp")
+def build_bm2cp(params: dict[str, Any]) -> CollaborativeDetector:
+    """BM2CP (biased modal fusion, cooperative depth from all agents, attention collaboration)."""
+    return build_bm2cp_from_config(bm2cp_config(params))
+
+
+def _variant(name: str, override: dict[str, Any], doc: str) -> None:
+    def builder(params: dict[str, Any]) -> CollaborativeDetector:
+        return build_bm2cp_from_config(bm2cp_config(_merge(dict(params), override)))
+
+    builder.__name__ = builder.__qualname__ = f"build_{name}"
+    builder.__doc__ = doc
+    register(name)(builder)
+
+
+_variant("bm2cp_modal_equal", {"modal": {"strategy": "equal"}}, "Table 3a: equal (unguided) modal fusion.")
+_variant("bm2cp_modal_none", {"modal": {"strategy": "none"}}, "Table 3a: camera and LiDAR cells simply added.")
+_variant("bm2cp_depth_none", {"camera": {"depth_mode": "none"}}, "Table 3b: predicted depth only.")
+_variant("bm2cp_depth_ego", {"camera": {"depth_mode": "ego"}}, "Table 3b: own LiDAR depth only.")
+_variant("bm2cp_collab_max", {"collab": {"strategy": "max"}}, "Table 3c: max collaborative fusion.")
+_variant("bm2cp_collab_concat", {"collab": {"strategy": "concat"}}, "Table 3c: concat collaborative fusion.")
+_variant("bm2cp_lidar_only", {"camera": {"enabled": False}}, "BM2CP without a camera encoder.")
