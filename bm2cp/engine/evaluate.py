@@ -1,0 +1,148 @@
+"""Evaluate a checkpoint: rebuild the model from the config stored in it, apply the evaluation settings
+(split, collaboration switch, localization noise, sensors, max agents, AP ranking), run inference (sharded
+over ranks under ``torchrun``), score, and write the result file, the predictions file and BEV pictures.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import torch
+from torch.utils.data import DataLoader
+
+from bm2cp.data.io import write_json, write_yaml
+from bm2cp.engine import builders
+from bm2cp.engine.checkpoint import load_model_weights, read_model_metadata, resolve_checkpoint
+from bm2cp.engine.distributed import init_distributed, env_dist_info, resolve_device, shutdown_distributed
+from bm2cp.engine.evaluation import Scores, score_frames, write_predictions
+from bm2cp.engine.experiment import ExperimentConfig, experiment_from_yaml
+from bm2cp.engine.fusion_switch import current_strategy, switch_fusion
+from bm2cp.engine.inference import gather_frames, run_inference
+from bm2cp.engine.sampling import ShardSampler
+from bm2cp.eval.report import format_table
+
+
+@dataclass(kw_only=True)
+class EvalRequest:
+    """What to evaluate and how (the flags of ``bm2cp eval``); ``None`` keeps the trained setting."""
+
+    path: Path
+    overrides: list[str] = field(default_factory=list)
+    split: str | None = None
+    fusion: str | None = None
+    noise_std: float | None = None
+    sensors: str | None = None
+    max_agents: int | None = None
+    global_sort: bool = True
+    batch_size: int | None = None
+    device: str | None = None
+    viz: int = 0
+    save_predictions: Path | None = None
+    out: Path | None = None
+    name: Callable[[str], str] | None = None  # split -> default result file stem
+
+
+@dataclass
+class EvalReport:
+    scores: Scores
+    result: dict[str, Any]
+    table: str
+    result_path: Path
+    predictions_path: Path | None
+    pictures: list[Path]
+
+
+def evaluation_config(req: EvalRequest, metadata: dict[str, str], source: str) -> ExperimentConfig:
+    """The stored config with the request's overrides and settings applied (validated by the dataclasses)."""
+    cfg = experiment_from_yaml(metadata.get("config", ""), f"{source} (stored config)", req.overrides)
+    coop = cfg.data.cooperative
+    changes: dict[str, Any] = {}
+    if req.noise_std is not None:  # the common protocol: the same std in metres (x, y) and degrees (yaw)
+        changes.update(noise_xy_std=float(req.noise_std), noise_yaw_std=float(req.noise_std))
+    if req.sensors is not None:
+        changes["sensors"] = req.sensors
+    if req.max_agents is not None:
+        changes["max_agents"] = int(req.max_agents)
+    if changes:
+        cfg.data.cooperative = dataclasses.replace(coop, **changes)  # re-validates (ConfigError on bad input)
+    cfg.eval = dataclasses.replace(cfg.eval, global_sort=req.global_sort)
+    if req.device is not None:
+        cfg.run.device = req.device
+    if req.batch_size is not None:
+        cfg.optim.batch_size = req.batch_size
+    return cfg
+
+
+def evaluate_checkpoint(
+    req: EvalRequest,
+    *,
+    build_model: Callable[[ExperimentConfig], torch.nn.Module] = builders.build_model,
+    build_dataset: Callable[..., Any] = builders.build_dataset,
+    build_collate: Callable[[ExperimentConfig], Callable] = builders.build_collate,
+) -> EvalReport | None:
+    """Run the evaluation of ``req``; returns the report on rank 0 (``None`` on other ranks)."""
+    weights, run_dir = resolve_checkpoint(req.path)
+    metadata = read_model_metadata(weights)
+    cfg = evaluation_config(req, metadata, str(weights))
+    split = req.split or cfg.data.test_split
+
+    device = resolve_device(cfg.run.device, env_dist_info())
+    info = init_distributed(device)
+    try:
+        model = build_model(cfg)
+        load_model_weights(model, weights, model_name=cfg.model.name)
+        strategy = current_strategy(model)
+        if req.fusion is not None:
+            strategy = switch_fusion(model, req.fusion, model_name=cfg.model.name)
+        model.to(device)
+        dataset = build_dataset(cfg, split, training=False, modalities=builders.model_modalities(model))
+        shard = ShardSampler(len(dataset), rank=info.rank, world_size=info.world_size)
+        loader = DataLoader(dataset, batch_size=cfg.optim.batch_size, sampler=shard, collate_fn=build_collate(cfg),
+                            num_workers=cfg.data.num_workers, pin_memory=device.type == "cuda",
+                            generator=torch.Generator().manual_seed(cfg.run.seed))
+        frames = run_inference(model, loader, shard.indices, device=device,
+                               progress=info.is_main and cfg.run.progress, desc=f"eval {split}")
+        frames = gather_frames(frames, device)
+    finally:
+        shutdown_distributed()
+    if not info.is_main:
+        return None
+
+    scores = score_frames(frames, cfg.eval)
+    coop = cfg.data.cooperative
+    setting = {
+        "checkpoint": str(weights), "model": cfg.model.name, "checkpoint_epoch": int(metadata.get("epoch", 0)),
+        "checkpoint_step": int(metadata.get("step", 0)),
+        "dataset": str(cfg.data.dataset_root.resolve()), "split": split, "collaboration": strategy,
+        "noise_xy_std": coop.noise_xy_std, "noise_yaw_std_deg": coop.noise_yaw_std, "sensors": str(coop.sensor_setting),
+        "max_agents": coop.max_agents, "comm_range": coop.comm_range,
+    }
+    result = {**setting, **scores.to_dict()}
+    base = run_dir / "eval" if run_dir is not None else weights.parent / "eval"
+    stem = req.name(split) if req.name is not None else split
+    out = req.out if req.out is not None else base / f"{stem}.yaml"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    (write_json if out.suffix.lower() == ".json" else write_yaml)(out, result)
+
+    if req.save_predictions is not None:
+        req.save_predictions.parent.mkdir(parents=True, exist_ok=True)
+        write_predictions(req.save_predictions, frames, split=split, metadata=setting)
+
+    pictures: list[Path] = []
+    if req.viz > 0:
+        from bm2cp.engine.bev_plot import plot_frame
+
+        folder = out.parent / f"{out.stem}_viz"
+        for f in frames[: req.viz]:
+            path = folder / f"{f.index:05d}_{f.scenario}_{f.timestamp:06d}.png"
+            plot_frame(path, f, dataset[f.index], pc_range=coop.pc_range)
+            pictures.append(path)
+
+    table = format_table(scores.result, title=f"{cfg.model.name} on {split} ({strategy}) -- {weights}")
+    if scores.mean_value_elements is not None and scores.result.comm_frames:
+        table += f"\nfeature values only: mean {scores.mean_value_elements:.1f}/frame"
+    return EvalReport(scores=scores, result=result, table=table, result_path=out,
+                      predictions_path=req.save_predictions, pictures=pictures)
