@@ -95,6 +95,12 @@ def transform_boxes_similarity(boxes: np.ndarray, g: np.ndarray) -> np.ndarray:
     return out
 
 
+def _affine(xyz: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """(N, 3) points under a 4x4 ``g`` in float64. einsum stays single-threaded: a BLAS matmul of this thin shape
+    spins up threads that, in DataLoader workers on a busy CPU, cost 10x more than the arithmetic."""
+    return np.einsum("nj,ij->ni", xyz.astype(np.float64), g[:3, :3]) + g[:3, 3]
+
+
 def _augment_camera(view: CameraView, g: np.ndarray) -> CameraView:
     return dataclasses.replace(view, cam_to_lidar=g @ view.cam_to_lidar)
 
@@ -103,7 +109,7 @@ def _augment_agent(agent: AgentFrame, g: np.ndarray, g_inv: np.ndarray) -> Agent
     points = agent.points
     if points is not None:
         points = points.copy()
-        points[:, :3] = (points[:, :3].astype(np.float64) @ g[:3, :3].T + g[:3, 3]).astype(points.dtype)
+        points[:, :3] = _affine(points[:, :3], g)
     cameras = None if agent.cameras is None else [_augment_camera(v, g) for v in agent.cameras]
     return dataclasses.replace(
         agent,

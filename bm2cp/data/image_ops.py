@@ -89,10 +89,12 @@ def normalize_images(images: np.ndarray | torch.Tensor) -> torch.Tensor:
     t = torch.as_tensor(images)
     if t.dtype != torch.uint8 or t.shape[-1] != 3:
         raise ValueError(f"expected (..., H, W, 3) uint8 images, got {tuple(t.shape)} {t.dtype}")
-    t = t.movedim(-1, -3).to(torch.float32).div_(255.0)
-    mean = torch.tensor(IMAGENET_MEAN, dtype=torch.float32).view(3, 1, 1)
-    std = torch.tensor(IMAGENET_STD, dtype=torch.float32).view(3, 1, 1)
-    return (t - mean) / std
+    # (x / 255 - mean) / std as one multiply-add in the contiguous channels-last layout, then one transpose copy:
+    # strided arithmetic on the channels-first view is several times slower.
+    std = torch.tensor(IMAGENET_STD, dtype=torch.float32, device=t.device)
+    mean = torch.tensor(IMAGENET_MEAN, dtype=torch.float32, device=t.device)
+    t = t.to(torch.float32).mul_(1.0 / (255.0 * std)).sub_(mean / std)
+    return t.movedim(-1, -3).contiguous()
 
 
 def denormalize_images(images: torch.Tensor) -> torch.Tensor:
