@@ -93,13 +93,17 @@ class CooperativeDataset(Dataset):
         return self.reader.load(self.split, scenario, timestamp, load_points=self.modalities != "camera",
                                 load_images=self.modalities != "lidar")
 
-    def _delayed(self, scenario: str, timestamp: int) -> tuple[ScenarioFrame | None, int]:
+    def _delayed(self, current: ScenarioFrame, scenario: str, timestamp: int) -> tuple[ScenarioFrame | None, int]:
+        """The frame ``time_delay`` frames before ``current`` (clamped at the scenario's first frame; the reader
+        interface loads whole frames, so the ego's old data are read too) and the delay actually applied."""
         delay = self.config.time_delay
         if delay <= 0:
             return None, 0
         stamps = self._timestamps[scenario]
         pos = self._position[(scenario, timestamp)]
-        earlier = max(0, pos - delay)  # clamp at the scenario's first frame, recording the delay applied
+        earlier = max(0, pos - delay)
+        if earlier == pos:
+            return current, 0
         return self._load(scenario, stamps[earlier]), pos - earlier
 
     def _resize(self, agent: AgentFrame) -> AgentFrame:
@@ -112,7 +116,7 @@ class CooperativeDataset(Dataset):
         """The sample of ``item`` (exceptions propagate unwrapped; :meth:`__getitem__` names the frame)."""
         scenario, timestamp = self.frames[item]
         frame = self._load(scenario, timestamp)
-        delayed, applied = self._delayed(scenario, timestamp)
+        delayed, applied = self._delayed(frame, scenario, timestamp)
         rng_ego = self._rng(item, _STREAM_EGO) if self.training else None
         ego_id = self.builder.choose_ego(frame, rng=rng_ego)
         sample = self.builder.build(frame, ego_id=ego_id, delayed_frame=delayed, applied_delay=applied,

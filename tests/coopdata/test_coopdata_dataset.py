@@ -56,6 +56,9 @@ def test_delay_uses_earlier_frame_clamped_at_scenario_start():
     assert all(np.all(a.points[:, 3] == np.float32(0.1)) for a in s.agents[1:])
     assert ds[0].time_delay == 0 and ds[1].time_delay == 1 and ds[4].time_delay == 0  # b starts again
     assert all(np.all(a.points[:, 3] == 0.0) for a in ds[1].agents[1:])
+    ds.reader.loads.clear()
+    ds[0]
+    assert ds.reader.loads == [("a", 10)]  # clamped: the current frame is reused, not read twice
 
 
 def test_modalities_and_image_resize():
