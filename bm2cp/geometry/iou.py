@@ -3,11 +3,11 @@
 Rotated IoU works on the BEV rectangles of ``(x, y, z, l, w, h, yaw)`` boxes (z and h are ignored, as in the
 field's evaluation). It is computed for all pairs at once in numpy float64:
 
-1. Prefilter: pairs whose circumscribed circles (radius ``sqrt(l^2 + w^2) / 2``) do not overlap have IoU 0.
-2. For the remaining pairs, the intersection polygon's vertices are the corners of each box lying inside the
-   other plus the crossings of their 4 x 4 edges (at most 8 distinct points, 24 candidates with duplicates).
-   The intersection is convex, so sorting the valid candidates by angle about their mean gives its boundary;
-   its area comes from the shoelace formula (duplicates and padding add zero-length edges only).
+1. Prefilter: pairs whose circumscribed circles (radius ``sqrt(l^2 + w^2) / 2``) or axis-aligned extents do not
+   overlap have IoU 0.
+2. For the remaining pairs, a's outline is clamped in b's frame to b's two slabs (``|u| <= l/2``, then
+   ``|v| <= w/2``), inserting the crossing points; the shoelace area of the clamped outline is the intersection
+   area (see :func:`_intersection_area`). Everything is elementwise on (pairs, 36) arrays: no sort, no loop.
 
 Degenerate cases: touching or disjoint boxes give 0; identical boxes give 1; a zero-size box has zero area and
 IoU 0 with everything (also with itself, since the union is empty); empty inputs give (0, M) / (N, 0).
@@ -21,9 +21,9 @@ import numpy as np
 
 from bm2cp.geometry.boxes import as_boxes, boxes_to_bev_corners, is_tensor
 
-# Candidate pairs handled per vectorised block: bounds the temporaries (~1 kB per pair) to tens of MB.
-_PAIR_CHUNK = 32_768
-# Rows of the centre-distance matrix per block in the prefilter.
+# Candidate pairs per vectorised block: small enough for the temporaries (~2 kB per pair) to stay in cache.
+_PAIR_CHUNK = 4096
+# Pairs tested per block in the prefilter.
 _ROW_CHUNK_ELEMENTS = 4_000_000
 
 
@@ -36,86 +36,99 @@ def _validated(boxes: Any, name: str) -> np.ndarray:
     return b
 
 
-def _cross(ax: np.ndarray, ay: np.ndarray, bx: np.ndarray, by: np.ndarray) -> np.ndarray:
-    return ax * by - ay * bx
+def _clamp_path(u: np.ndarray, v: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Clamp the closed paths (K, P) of vertices ``(u, v)`` to the slab ``lo <= u <= hi`` (K, 1).
+
+    Each edge p -> q becomes three vertices: p and the points where it crosses ``u = lo`` and ``u = hi`` (the
+    crossing parameters clipped to the edge), all with u clamped. This is the exact image of the path under the
+    projection onto the slab, which is linear between those breakpoints. Returns the (K, 3P) path.
+    """
+    k, p = u.shape
+    du = np.roll(u, -1, axis=1) - u
+    dv = np.roll(v, -1, axis=1) - v
+    moving = du != 0
+    ta = np.divide(lo - u, du, out=np.zeros_like(u), where=moving)
+    tb = np.divide(hi - u, du, out=np.zeros_like(u), where=moving)
+    t1 = np.clip(np.minimum(ta, tb), 0.0, 1.0)
+    t2 = np.clip(np.maximum(ta, tb), 0.0, 1.0)
+    uu = np.stack([u, u + t1 * du, u + t2 * du], axis=2).reshape(k, 3 * p)
+    vv = np.stack([v, v + t1 * dv, v + t2 * dv], axis=2).reshape(k, 3 * p)
+    return np.clip(uu, lo, hi), vv
 
 
-def _inside(px: np.ndarray, py: np.ndarray, boxes: np.ndarray, eps: np.ndarray) -> np.ndarray:
-    """(K, V) points against K boxes (K, 7): inside or on the boundary, within ``eps`` (K, 1)."""
-    dx, dy = px - boxes[:, 0:1], py - boxes[:, 1:2]
-    c, s = np.cos(boxes[:, 6:7]), np.sin(boxes[:, 6:7])
-    lx, ly = dx * c + dy * s, -dx * s + dy * c
-    return (np.abs(lx) <= 0.5 * boxes[:, 3:4] + eps) & (np.abs(ly) <= 0.5 * boxes[:, 4:5] + eps)
+def _intersection_area(corners_a: np.ndarray, frame_b: np.ndarray) -> np.ndarray:
+    """Overlap area of K pairs: a's BEV corners (K, 4, 2) counter-clockwise, and b as ``frame_b`` (K, 6) =
+    ``(x, y, cos yaw, sin yaw, l / 2, w / 2)``.
 
-
-def _intersection_area(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Overlap area of K box pairs ``a[k]``, ``b[k]`` (both (K, 7)) in the BEV plane."""
-    ca, cb = boxes_to_bev_corners(a), boxes_to_bev_corners(b)  # (K, 4, 2)
-    scale = np.maximum(np.abs(ca).max(axis=(1, 2)), np.abs(cb).max(axis=(1, 2))) + 1.0
-    eps = (1e-10 * scale)[:, None]
-    ax, ay, bx, by = ca[..., 0], ca[..., 1], cb[..., 0], cb[..., 1]
-    in_a = _inside(ax, ay, b, eps)  # corners of a inside b
-    in_b = _inside(bx, by, a, eps)
-
-    # Edge i of a: a_i + t r_i; edge j of b: b_j + u s_j; all 16 combinations as (K, 4, 4).
-    rx, ry = np.roll(ax, -1, axis=1) - ax, np.roll(ay, -1, axis=1) - ay
-    sx, sy = np.roll(bx, -1, axis=1) - bx, np.roll(by, -1, axis=1) - by
-    rx, ry, a0x, a0y = rx[:, :, None], ry[:, :, None], ax[:, :, None], ay[:, :, None]
-    sx, sy, b0x, b0y = sx[:, None, :], sy[:, None, :], bx[:, None, :], by[:, None, :]
-    denom = _cross(rx, ry, sx, sy)
-    qx, qy = b0x - a0x, b0y - a0y
-    parallel = np.abs(denom) <= 1e-12 * scale[:, None, None] ** 2
-    safe = np.where(parallel, 1.0, denom)
-    t = _cross(qx, qy, sx, sy) / safe
-    u = _cross(qx, qy, rx, ry) / safe
-    tol = 1e-10
-    hit = ~parallel & (t >= -tol) & (t <= 1 + tol) & (u >= -tol) & (u <= 1 + tol)
-    ix, iy = a0x + t * rx, a0y + t * ry
-
-    k = len(a)
-    px = np.concatenate([ax, bx, ix.reshape(k, 16)], axis=1)  # (K, 24)
-    py = np.concatenate([ay, by, iy.reshape(k, 16)], axis=1)
-    valid = np.concatenate([in_a, in_b, hit.reshape(k, 16)], axis=1)
-    count = valid.sum(axis=1)
-    cx = np.where(valid, px, 0.0).sum(axis=1) / np.maximum(count, 1)
-    cy = np.where(valid, py, 0.0).sum(axis=1) / np.maximum(count, 1)
-    angle = np.where(valid, np.arctan2(py - cy[:, None], px - cx[:, None]), np.inf)
-    order = np.argsort(angle, axis=1, kind="stable")
-    px, py = np.take_along_axis(px, order, axis=1), np.take_along_axis(py, order, axis=1)
-    valid = np.take_along_axis(valid, order, axis=1)
-    # Invalid candidates (sorted last) collapse onto the first vertex: their edges have zero length.
-    px = np.where(valid, px, px[:, :1])
-    py = np.where(valid, py, py[:, :1])
-    area = 0.5 * np.abs((px * np.roll(py, -1, axis=1) - np.roll(px, -1, axis=1) * py).sum(axis=1))
-    return np.where(count >= 3, area, 0.0)
+    In b's own frame, b is the rectangle ``|u| <= l/2, |v| <= w/2``. Projecting a's boundary (counter-clockwise)
+    onto a half-plane maps its outside parts onto the boundary line; the path still winds once around every
+    point of ``a`` inside the half-plane and zero times elsewhere, so its shoelace area is the clipped area (detours
+    along a line add no area). Doing it for the u slab, then the v slab, gives ``area(a & b)`` exactly, with no
+    tolerance, no sorting and no special case for touching, identical or zero-size boxes.
+    """
+    dx, dy = corners_a[..., 0] - frame_b[:, 0:1], corners_a[..., 1] - frame_b[:, 1:2]
+    c, s = frame_b[:, 2:3], frame_b[:, 3:4]
+    u, v = dx * c + dy * s, -dx * s + dy * c
+    half_l, half_w = frame_b[:, 4:5], frame_b[:, 5:6]
+    u, v = _clamp_path(u, v, -half_l, half_l)
+    v, u = _clamp_path(v, u, -half_w, half_w)
+    area = 0.5 * (u * np.roll(v, -1, axis=1) - np.roll(u, -1, axis=1) * v).sum(axis=1)
+    # Disjoint or touching pairs leave a zero-area outline on b's boundary whose shoelace sum is rounding noise
+    # of order 1e-16 * size^2; anything below 1e-12 * size^2 is that noise, not an overlap.
+    size2 = (np.abs(u).max(axis=1) + np.abs(v).max(axis=1)) ** 2
+    return np.where(area > 1e-12 * size2, area, 0.0)
 
 
 def _candidate_pairs(a: np.ndarray, b: np.ndarray, *, upper_only: bool = False) -> tuple[np.ndarray, np.ndarray]:
-    """Index pairs (i, j) whose circumscribed circles overlap; ``upper_only`` keeps i < j (a is b)."""
+    """Index pairs (i, j) that may overlap, ``i`` ascending: their circumscribed circles and their axis-aligned
+    BEV extents both overlap (each test is necessary, neither implies the other). ``upper_only`` keeps i < j
+    (for ``a`` is ``b``).
+
+    A sweep along x finds, for each box of a, the window of b boxes (sorted by x) whose centres are close enough
+    in x for the circles to meet; only those pairs are tested, so sparse scenes cost O(N log M + pairs).
+    """
+    if len(a) == 0 or len(b) == 0:
+        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
     ra = 0.5 * np.hypot(a[:, 3], a[:, 4])
     rb = 0.5 * np.hypot(b[:, 3], b[:, 4])
-    rows = max(1, _ROW_CHUNK_ELEMENTS // max(len(b), 1))
+    ea, eb = np.stack(_standup(a, np), axis=1), np.stack(_standup(b, np), axis=1)
+    order_b = np.argsort(b[:, 0], kind="stable")
+    xb = b[order_b, 0]
+    reach = ra + rb.max()
+    lo = np.searchsorted(xb, a[:, 0] - reach, side="left")
+    hi = np.searchsorted(xb, a[:, 0] + reach, side="right")
+    counts = hi - lo
+    ends = np.cumsum(counts)
     ia_parts, ib_parts = [], []
-    for start in range(0, len(a), rows):
-        sl = slice(start, start + rows)
-        d2 = (a[sl, None, 0] - b[None, :, 0]) ** 2 + (a[sl, None, 1] - b[None, :, 1]) ** 2
-        close = d2 <= (ra[sl, None] + rb[None, :]) ** 2
+    start = 0
+    while start < len(a):
+        # Rows of a whose windows hold about _ROW_CHUNK_ELEMENTS pairs in total (at least one row).
+        base = ends[start - 1] if start else 0
+        stop = max(start + 1, int(np.searchsorted(ends, base + _ROW_CHUNK_ELEMENTS, side="right")))
+        rows = np.arange(start, stop)
+        c = counts[start:stop]
+        i = np.repeat(rows, c)
+        offsets = np.arange(int(c.sum())) - np.repeat(np.cumsum(c) - c, c)
+        j = order_b[np.repeat(lo[start:stop], c) + offsets]
+        keep = (a[i, 0] - b[j, 0]) ** 2 + (a[i, 1] - b[j, 1]) ** 2 <= (ra[i] + rb[j]) ** 2
+        keep &= (ea[i, 0] <= eb[j, 2]) & (eb[j, 0] <= ea[i, 2]) & (ea[i, 1] <= eb[j, 3]) & (eb[j, 1] <= ea[i, 3])
         if upper_only:
-            close &= np.arange(start, start + close.shape[0])[:, None] < np.arange(len(b))[None, :]
-        i, j = np.nonzero(close)
-        ia_parts.append(i + start)
-        ib_parts.append(j)
-    if not ia_parts:
-        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
+            keep &= i < j
+        ia_parts.append(i[keep])
+        ib_parts.append(j[keep])
+        start = stop
     return np.concatenate(ia_parts).astype(np.int64), np.concatenate(ib_parts).astype(np.int64)
 
 
 def _pair_iou(a: np.ndarray, b: np.ndarray, ia: np.ndarray, ib: np.ndarray) -> np.ndarray:
     out = np.empty(len(ia))
     area_a, area_b = a[:, 3] * a[:, 4], b[:, 3] * b[:, 4]
+    # Per-box quantities once, gathered per pair (trigonometry per pair would dominate the cost).
+    corners_a = boxes_to_bev_corners(a)
+    frame_b = np.stack([b[:, 0], b[:, 1], np.cos(b[:, 6]), np.sin(b[:, 6]), 0.5 * b[:, 3], 0.5 * b[:, 4]], axis=1)
     for start in range(0, len(ia), _PAIR_CHUNK):
         sa, sb = ia[start:start + _PAIR_CHUNK], ib[start:start + _PAIR_CHUNK]
-        inter = _intersection_area(a[sa], b[sb])
+        inter = _intersection_area(corners_a[sa], frame_b[sb])
         # Clip against rounding: the overlap can never exceed the smaller box.
         inter = np.minimum(inter, np.minimum(area_a[sa], area_b[sb]))
         union = area_a[sa] + area_b[sb] - inter
