@@ -145,7 +145,7 @@ def _check_opv2v(root: Path, report: CheckReport, max_frames: int | None, progre
                                                    f"(first {lacking[0]:06d}); it is left out of those frames")
             counts.frames += len(ego_ts)
             frames += [(scenario, t, ids) for t in ego_ts]
-        listings: dict[Path, dict[str, set[int]]] = {}
+        listings: dict[Path, dict[int, set[int]]] = {}
         for scenario, t, ids in tqdm(_select(frames, max_frames), desc=f"check {split}", unit="frame",
                                      disable=not progress, leave=False):
             counts.checked += 1
@@ -157,18 +157,18 @@ def _check_opv2v(root: Path, report: CheckReport, max_frames: int | None, progre
                     _check_opv2v_agent(reader, split, scenario, aid, t, listings[folder], counts, report)
 
 
-def _camera_files(folder: Path) -> dict[str, set[int]]:
-    """Frame stem -> camera numbers with an image file, from one listing of an agent folder."""
-    out: dict[str, set[int]] = {}
+def _camera_files(folder: Path) -> dict[int, set[int]]:
+    """Timestamp -> camera numbers with an image file, from one listing of an agent folder."""
+    out: dict[int, set[int]] = {}
     for p in folder.iterdir():
         m = _CAMERA_FILE.match(p.name)
         if m:
-            out.setdefault(m.group(1), set()).add(int(m.group(2)))
+            out.setdefault(int(m.group(1)), set()).add(int(m.group(2)))
     return out
 
 
 def _check_opv2v_agent(reader: OPV2VReader, split: str, scenario: str, aid: int, t: int,
-                       camera_files: dict[str, set[int]], counts: SplitCounts, report: CheckReport) -> None:
+                       camera_files: dict[int, set[int]], counts: SplitCounts, report: CheckReport) -> None:
     ypath = reader.frame_path(split, scenario, aid, t, ".yaml")
     meta = agent = None
     try:
@@ -190,7 +190,7 @@ def _check_opv2v_agent(reader: OPV2VReader, split: str, scenario: str, aid: int,
                 report.warn(pcd, "point cloud has no finite point")
         except DataFormatError as exc:
             report.error(exc)
-    files = camera_files.get(f"{t:06d}", set())
+    files = camera_files.get(t, set())
     keys = set(reader.camera_indices(meta)) if meta is not None else set()
     for i in sorted(files | keys):
         image = reader.frame_path(split, scenario, aid, t, f"_camera{i}.png")

@@ -156,8 +156,15 @@ class OPV2VReader:
         return DatasetIndex(root=str(self.root), format=self.format, timestamps=timestamps, agents=agents)
 
     def frame_path(self, split: str, scenario: str, agent_id: int, timestamp: int, suffix: str) -> Path:
-        """Path of one agent's file at one timestamp, e.g. suffix ``.yaml``, ``.pcd``, ``_camera0.png``."""
-        return self.root / split / scenario / str(agent_id) / f"{timestamp:06d}{suffix}"
+        """Path of one agent's file at one timestamp, e.g. suffix ``.yaml``, ``.pcd``, ``_camera0.png``.
+
+        OPV2V writes six digits, V2XSet five: the stem is the first width whose YAML exists (six by default).
+        """
+        folder = self.root / split / scenario / str(agent_id)
+        stem = f"{timestamp:06d}"
+        if not (folder / f"{stem}.yaml").is_file():
+            stem = next((s for s in (f"{timestamp:05d}", str(timestamp)) if (folder / f"{s}.yaml").is_file()), stem)
+        return folder / f"{stem}{suffix}"
 
     # ------------------------------------------------------------------------------------------- loading
     def load(self, split: str, scenario: str, timestamp: int, *, load_points: bool = True,

@@ -24,7 +24,8 @@ def _agent(aid: int, rng, *, cams: int = 2, infra: bool | None = None) -> AgentF
     return AgentFrame(agent_id=aid, lidar_pose=pose_from_xyz_yaw(aid, 0, 1.8, 0.1),
                       points=rng.uniform([3, 3, -1, 0], [20, 20, 1, 1], (50, 4)).astype(np.float32),
                       cameras=cameras or None, boxes=np.array([[10.0, 2, 0, 4, 2, 1.5, 0.2]]),
-                      box_ids=np.array([99]), box_classes=["Car"], is_infrastructure=aid < 0 if infra is None else infra)
+                      box_ids=np.array([99]), box_classes=["Car"],
+                      is_infrastructure=aid < 0 if infra is None else infra)
 
 
 def _opv2v(root, rng):

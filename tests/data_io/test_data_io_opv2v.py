@@ -246,3 +246,13 @@ def test_writer_refuses_unrepresentable_frames(tmp_path):
         OPV2VWriter(tmp_path).write_frame(ScenarioFrame(SCEN, 0, {1: _agent(1, rng)}, "val"))
     with pytest.raises(DataFormatError, match="not found"):
         OPV2VReader(tmp_path / "nowhere")
+
+
+def test_v2xset_five_digit_stems(tmp_path):
+    folder = _opencda_folder(tmp_path)
+    for p in list(folder.iterdir()):
+        p.rename(folder / p.name[1:])  # 000069.yaml -> 00069.yaml, as V2XSet names its files
+    reader = OPV2VReader(tmp_path)
+    assert reader.index().timestamps == {"train": {SCEN: [69]}}
+    agent = reader.load("train", SCEN, 69).agents[641]
+    assert len(agent.points) == 2 and [c.name for c in agent.cameras] == ["camera0"]
