@@ -80,7 +80,8 @@ def transform_points(points: np.ndarray, transform: np.ndarray) -> np.ndarray:
     pts = np.asarray(points)
     out = pts.copy()
     t = np.asarray(transform, dtype=np.float64)
-    out[:, :3] = (pts[:, :3].astype(np.float64) @ t[:3, :3].T + t[:3, 3]).astype(pts.dtype)
+    # einsum instead of matmul: BLAS threading makes a (N,3)x(3,3) product slow when the cores are busy.
+    out[:, :3] = (np.einsum("ij,nj->ni", t[:3, :3], pts[:, :3].astype(np.float64)) + t[:3, 3]).astype(pts.dtype)
     return out
 
 
