@@ -113,7 +113,7 @@ def _read_arrays(path: Path) -> dict[str, np.ndarray]:
             return {k: npz[k] for k in _KEYS}
     except DataFormatError:
         raise
-    except (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile, zlib.error) as exc:
+    except (OSError, ValueError, EOFError, KeyError, MemoryError, zipfile.BadZipFile, zlib.error) as exc:
         raise DataFormatError(path, f"corrupt or truncated predictions file ({type(exc).__name__}: {exc})") from None
 
 

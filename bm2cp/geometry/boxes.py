@@ -165,8 +165,10 @@ def transform_boxes(boxes: Any, transform: Any) -> np.ndarray:
     """Express (N, 7) boxes given in frame a in frame b, with ``transform`` = T_a_to_b (4, 4).
 
     The centre is transformed as a point; the new yaw is the heading of the rotated heading vector
-    ``R @ (cos yaw, sin yaw, 0)`` projected to the ground plane; sizes are unchanged. Boxes stay upright (about z),
-    so roll and pitch of ``transform`` only move the centre and tilt the heading before projection.
+    ``R @ (cos yaw, sin yaw, 0)`` projected to the ground plane. Boxes stay upright (about z), so roll and pitch of
+    ``transform`` only move the centre and tilt the heading before projection. ``transform`` may also hold a
+    reflection (a flip augmentation: the heading vector flips with it) and a uniform scale ``s``
+    (``|det R| = s^3``; sizes are multiplied by ``s``); rigid transforms leave sizes unchanged.
     """
     b = as_boxes(boxes).copy()
     t = as_numpy(transform)
@@ -175,6 +177,9 @@ def transform_boxes(boxes: Any, transform: Any) -> np.ndarray:
     if len(b) == 0:
         return b
     b[:, :3] = b[:, :3] @ t[:3, :3].T + t[:3, 3]
+    scale = abs(np.linalg.det(t[:3, :3])) ** (1.0 / 3.0)
+    if not np.isclose(scale, 1.0, rtol=0.0, atol=1e-9):
+        b[:, 3:6] *= scale
     heading = np.stack([np.cos(b[:, 6]), np.sin(b[:, 6]), np.zeros(len(b))], axis=1) @ t[:3, :3].T
     b[:, 6] = np.arctan2(heading[:, 1], heading[:, 0])
     return b

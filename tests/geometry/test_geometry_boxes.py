@@ -171,3 +171,16 @@ def test_bad_shapes_raise():
         corners_to_boxes(np.zeros((2, 4, 3)))
     with pytest.raises(ValueError):
         transform_boxes(np.zeros((1, 7)), np.eye(3))
+
+
+def test_transform_boxes_with_flip_and_uniform_scale_matches_corners():
+    rng = np.random.default_rng(13)
+    boxes = random_boxes(rng, 10)
+    g = np.diag([1.0, -1.0, 1.0, 1.0]) @ pose_from_xyz_yaw(0, 0, 0, 0.5)
+    g[:3, :3] *= 1.1
+    moved = transform_boxes(boxes, g)
+    np.testing.assert_allclose(moved[:, 3:6], boxes[:, 3:6] * 1.1, atol=1e-12)
+    corners = boxes_to_corners(boxes) @ g[:3, :3].T + g[:3, 3]
+    got = boxes_to_corners(moved)
+    for a, b in zip(got, corners):  # a reflection reverses the corner order, so compare as point sets
+        assert np.linalg.norm(a[:, None] - b[None], axis=-1).min(axis=1).max() < 1e-9

@@ -153,3 +153,24 @@ def test_aligned_iou_hand_cases():
     assert aligned_bev_iou(np.zeros((0, 7)), gt).shape == (0, 1)
     assert aligned_bev_iou(torch.zeros((0, 7)), torch.tensor(gt)).shape == (0, 1)
     np.testing.assert_allclose(aligned_bev_iou(np.array([one(0, 0, 0, 0, 0)]), np.array([one(0, 0, 0, 0, 0)])), 0.0)
+
+
+def test_grid_aligned_degenerate_configurations_against_shapely():
+    # Integer centres and sizes with yaw in multiples of 45 degrees: many exactly collinear, touching and
+    # identical edges, the cases where polygon clipping with tolerances double-counts or drops area.
+    rng = np.random.default_rng(12)
+    n = 60
+    boxes = np.zeros((n, 7))
+    boxes[:, :2] = rng.integers(-3, 4, (n, 2))
+    boxes[:, 3:5] = rng.integers(1, 4, (n, 2))
+    boxes[:, 5] = 1.0
+    boxes[:, 6] = rng.integers(-4, 5, n) * (math.pi / 4)
+    np.testing.assert_allclose(bev_iou(boxes, boxes), shapely_iou(boxes, boxes), atol=1e-9)
+
+
+def test_nearly_identical_and_thin_boxes():
+    base = np.array([one(3, -2, 4, 2, 0.4)])
+    tiny_turn = np.array([one(3, -2, 4, 2, 0.4 + 1e-9), one(3 + 1e-9, -2, 4, 2, 0.4), one(3, -2, 4, 2 - 1e-9, 0.4)])
+    np.testing.assert_allclose(bev_iou(base, tiny_turn), 1.0, atol=1e-8)
+    thin = np.array([one(0, 0, 10, 1e-6, 0.3), one(0, 0, 10, 1e-6, 0.3 + math.pi / 2)])
+    np.testing.assert_allclose(bev_iou(thin, thin), shapely_iou(thin, thin), atol=1e-9)
