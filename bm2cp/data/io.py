@@ -157,16 +157,24 @@ def _pcd_layout(path: Path, header: dict[str, list[str]]) -> tuple[np.dtype, int
 def _ascii_records(path: Path, body: bytes, dtype: np.dtype, points: int) -> np.ndarray:
     ncols = sum(int(np.prod(dtype[n].shape)) if dtype[n].shape else 1 for n in dtype.names)
     try:
-        tokens = body.decode("ascii").split()
+        text = body.decode("ascii")
     except UnicodeDecodeError:
         raise DataFormatError(path, "ASCII PCD data holds non-ASCII bytes") from None
-    if len(tokens) != points * ncols:
-        raise DataFormatError(path, f"ASCII PCD data has {len(tokens)} numbers, expected POINTS {points} x "
-                                    f"{ncols} columns = {points * ncols} (truncated or wrong counts)")
     try:
-        table = np.array(tokens, dtype=np.float64).reshape(points, ncols)
+        # numpy's C parser is the fast path; the slower token path below only runs to explain a failure.
+        flat = np.fromstring(text, dtype=np.float64, sep=" ")
     except ValueError:
-        raise DataFormatError(path, "ASCII PCD data holds a token that is not a number") from None
+        flat = None
+    if flat is None or flat.size != points * ncols:
+        tokens = text.split()
+        if len(tokens) != points * ncols:
+            raise DataFormatError(path, f"ASCII PCD data has {len(tokens)} numbers, expected POINTS {points} x "
+                                        f"{ncols} columns = {points * ncols} (truncated or wrong counts)")
+        try:
+            flat = np.array(tokens, dtype=np.float64)
+        except ValueError:
+            raise DataFormatError(path, "ASCII PCD data holds a token that is not a number") from None
+    table = flat.reshape(points, ncols)
     out = np.zeros(points, dtype=dtype)
     col = 0
     for name in dtype.names:
