@@ -99,11 +99,19 @@ def describe_mismatch(expected: dict[str, torch.Tensor], found: dict[str, torch.
         more = f", ... ({len(keys) - limit} more)" if len(keys) > limit else ""
         return ", ".join(keys[:limit]) + more
 
+    def grouped(keys: list[str]) -> str:
+        # Which parts differ says more than the first few keys (e.g. "camera_encoder.* (72)").
+        counts: dict[str, int] = {}
+        for k in keys:
+            counts[k.split(".", 1)[0]] = counts.get(k.split(".", 1)[0], 0) + 1
+        parts_ = ", ".join(f"{name}.* ({n})" for name, n in sorted(counts.items()))
+        return f"in {parts_}: {listing(keys)}"
+
     parts = []
     if missing:
-        parts.append(f"{len(missing)} key(s) the model needs are missing: {listing(missing)}")
+        parts.append(f"{len(missing)} key(s) the model needs are missing {grouped(missing)}")
     if unexpected:
-        parts.append(f"{len(unexpected)} key(s) the model does not have: {listing(unexpected)}")
+        parts.append(f"{len(unexpected)} key(s) the model does not have {grouped(unexpected)}")
     if shapes:
         shown = [f"{k} {tuple(found[k].shape)} vs model {tuple(expected[k].shape)}" for k in shapes]
         parts.append(f"{len(shapes)} shape mismatch(es): {listing(shown)}")

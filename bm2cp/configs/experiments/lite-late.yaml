@@ -1,0 +1,42 @@
+# Late fusion: every agent detects alone, collaborators send boxes, the ego merges them by rotated NMS.
+# Lite (CPU) scale on the synthetic OPV2V-like dataset: `bm2cp simulate` writes it to data/opv2v-lite, where
+# data.root defaults to (relative to the working directory); elsewhere: `bm2cp train lite-late data.root=PATH`.
+name: lite-late
+data:
+  name: opv2v-lite
+  train_split: train
+  val_split: validate
+  test_split: test
+  cooperative:
+    comm_range: 70.0
+    max_agents: 5
+    pc_range: [-51.2, -25.6, -3.0, 51.2, 25.6, 1.0]
+    random_ego_in_training: true
+  augment:
+    flip_prob: 0.5
+    rotation_deg: 45.0
+    scale_range: [0.95, 1.05]
+  image_size: [128, 256]   # H, W of camera inputs (used by camera models; LiDAR models do not read images)
+  num_workers: 1
+model:
+  name: late
+  params:
+    scale: lite
+optim:
+  lr: 0.002
+  weight_decay: 0.0001
+  milestones: [12, 17]
+  gamma: 0.1
+  epochs: 20
+  batch_size: 2
+  grad_clip: 10.0
+eval:
+  iou_thresholds: [0.3, 0.5, 0.7]
+  global_sort: true
+run:
+  seed: 0
+  device: auto
+  log_interval: 10
+  val_interval: 1
+  ckpt_interval: 200
+  best_metric: ap@0.5
