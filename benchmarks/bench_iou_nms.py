@@ -1,13 +1,13 @@
 """Speed of the vectorised rotated BEV IoU and rotated NMS against per-pair shapely loops.
 
-Run: ``.venv/bin/python benchmarks/bench_iou_nms.py [--full-shapely] [--repeats 3]``
+Run: ``.venv/bin/python benchmarks/bench_iou_nms.py [--quick] [--repeats 3]``
 
 Scenarios (1,000 x 1,000 boxes, car-sized, random yaw):
 - ``scene``: boxes spread over the OPV2V range (281.6 m x 76.8 m): few pairs overlap, as in evaluation.
 - ``dense``: boxes in a 20 m x 20 m square: most pairs pass the circle prefilter, the worst case.
 The shapely baseline is the obvious per-pair loop (``Polygon(a).intersection(Polygon(b)).area`` / union for
-every pair). By default it is timed on a 100 x 100 subset (10,000 pairs) and EXTRAPOLATED to 1,000,000 pairs
-(printed as such); ``--full-shapely`` times the full loop instead. A second baseline, shapely with the same
+every pair), timed over all 1,000,000 pairs (a few seconds); ``--quick`` times it on a 100 x 100 subset
+(10,000 pairs) and EXTRAPOLATES to 1,000,000 pairs, printed as such. A second baseline, shapely with the same
 circle prefilter, runs the per-pair loop only on the candidate pairs (timed in full).
 """
 
@@ -62,7 +62,7 @@ def bench_iou(name: str, boxes_a: np.ndarray, boxes_b: np.ndarray, *, full_shape
     n, m = len(boxes_a), len(boxes_b)
     t_ours, ours = best_time(lambda: bev_iou(boxes_a, boxes_b), repeats)
     cand = _candidate_pairs(boxes_a, boxes_b)
-    print(f"[{name}] {n} x {m} boxes: {len(cand[0])} candidate pairs after the circle prefilter "
+    print(f"[{name}] {n} x {m} boxes: {len(cand[0])} candidate pairs after the prefilter (circles, extents) "
           f"({100 * len(cand[0]) / (n * m):.2f} %), {int((ours > 0).sum())} overlapping pairs")
     print(f"[{name}]   bev_iou (numpy, vectorised)        {t_ours * 1e3:10.1f} ms   (best of {repeats})")
     if full_shapely:
@@ -127,14 +127,15 @@ def bench_nms(rng: np.random.Generator, repeats: int) -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--full-shapely", action="store_true", help="time the full 1M-pair shapely loop")
+    parser.add_argument("--quick", action="store_true",
+                        help="time the shapely loop on 100 x 100 pairs and extrapolate (printed as such)")
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args()
     rng = np.random.default_rng(0)
     bench_iou("scene", random_boxes(rng, 1000, 140.8, 38.4), random_boxes(rng, 1000, 140.8, 38.4),
-              full_shapely=args.full_shapely, repeats=args.repeats)
+              full_shapely=not args.quick, repeats=args.repeats)
     bench_iou("dense", random_boxes(rng, 1000, 10.0, 10.0), random_boxes(rng, 1000, 10.0, 10.0),
-              full_shapely=args.full_shapely, repeats=args.repeats)
+              full_shapely=not args.quick, repeats=args.repeats)
     bench_nms(rng, args.repeats)
 
 

@@ -5,12 +5,13 @@ field's evaluation). It is computed for all pairs at once in numpy float64:
 
 1. Prefilter: pairs whose circumscribed circles (radius ``sqrt(l^2 + w^2) / 2``) or axis-aligned extents do not
    overlap have IoU 0.
-2. For the remaining pairs, a's outline is clamped in b's frame to b's two slabs (``|u| <= l/2``, then
-   ``|v| <= w/2``), inserting the crossing points; the shoelace area of the clamped outline is the intersection
-   area (see :func:`_intersection_area`). Everything is elementwise on (pairs, 36) arrays: no sort, no loop.
+2. For the remaining pairs, a's outline is clamped coordinate-wise to b's rectangle in b's frame and the area
+   of the clamped loop (Green's theorem, closed form per edge) is the intersection area; see
+   :func:`_intersection_area`. Everything is elementwise on (pairs, 4) arrays: no polygon clipping lists, no sort.
 
-Degenerate cases: touching or disjoint boxes give 0; identical boxes give 1; a zero-size box has zero area and
-IoU 0 with everything (also with itself, since the union is empty); empty inputs give (0, M) / (N, 0).
+Degenerate cases: touching or disjoint boxes give 0 (overlaps below ``1e-14 * size^2`` are rounding noise and
+are reported as 0); identical boxes give 1; a zero-size box has zero area and IoU 0 with everything (also with
+itself, since the union is empty); empty inputs give (0, M) / (N, 0).
 """
 
 from __future__ import annotations
@@ -21,8 +22,8 @@ import numpy as np
 
 from bm2cp.geometry.boxes import as_boxes, boxes_to_bev_corners, is_tensor
 
-# Candidate pairs per vectorised block: small enough for the temporaries (~2 kB per pair) to stay in cache.
-_PAIR_CHUNK = 4096
+# Candidate pairs per vectorised block: keeps the (pairs, 4) temporaries within a few MB.
+_PAIR_CHUNK = 16_384
 # Pairs tested per block in the prefilter.
 _ROW_CHUNK_ELEMENTS = 4_000_000
 
@@ -36,47 +37,50 @@ def _validated(boxes: Any, name: str) -> np.ndarray:
     return b
 
 
-def _clamp_path(u: np.ndarray, v: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Clamp the closed paths (K, P) of vertices ``(u, v)`` to the slab ``lo <= u <= hi`` (K, 1).
+def _slab_crossings(x0: np.ndarray, dx: np.ndarray, half: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Parameters ``t1 <= t2`` in [0, 1] where the edges ``x0 + t dx`` enter and leave ``|x| <= half``.
 
-    Each edge p -> q becomes three vertices: p and the points where it crosses ``u = lo`` and ``u = hi`` (the
-    crossing parameters clipped to the edge), all with u clamped. This is the exact image of the path under the
-    projection onto the slab, which is linear between those breakpoints. Returns the (K, 3P) path.
+    Outside ``[t1, t2]`` an edge is on one side of the slab throughout (edges are straight); an edge with
+    ``dx == 0`` gets ``t1 = t2 = 0``, i.e. it is entirely "after" the crossing, with ``x`` constant.
     """
-    k, p = u.shape
-    du = np.roll(u, -1, axis=1) - u
-    dv = np.roll(v, -1, axis=1) - v
-    moving = du != 0
-    ta = np.divide(lo - u, du, out=np.zeros_like(u), where=moving)
-    tb = np.divide(hi - u, du, out=np.zeros_like(u), where=moving)
-    t1 = np.clip(np.minimum(ta, tb), 0.0, 1.0)
-    t2 = np.clip(np.maximum(ta, tb), 0.0, 1.0)
-    uu = np.stack([u, u + t1 * du, u + t2 * du], axis=2).reshape(k, 3 * p)
-    vv = np.stack([v, v + t1 * dv, v + t2 * dv], axis=2).reshape(k, 3 * p)
-    return np.clip(uu, lo, hi), vv
+    moving = dx != 0
+    ta = np.divide(-half - x0, dx, out=np.zeros_like(x0), where=moving)
+    tb = np.divide(half - x0, dx, out=np.zeros_like(x0), where=moving)
+    return np.clip(np.minimum(ta, tb), 0.0, 1.0), np.clip(np.maximum(ta, tb), 0.0, 1.0)
 
 
 def _intersection_area(corners_a: np.ndarray, frame_b: np.ndarray) -> np.ndarray:
     """Overlap area of K pairs: a's BEV corners (K, 4, 2) counter-clockwise, and b as ``frame_b`` (K, 6) =
     ``(x, y, cos yaw, sin yaw, l / 2, w / 2)``.
 
-    In b's own frame, b is the rectangle ``|u| <= l/2, |v| <= w/2``. Projecting a's boundary (counter-clockwise)
-    onto a half-plane maps its outside parts onto the boundary line; the path still winds once around every
-    point of ``a`` inside the half-plane and zero times elsewhere, so its shoelace area is the clipped area (detours
-    along a line add no area). Doing it for the u slab, then the v slab, gives ``area(a & b)`` exactly, with no
-    tolerance, no sorting and no special case for touching, identical or zero-size boxes.
+    In b's frame, b is the rectangle ``R = [-l/2, l/2] x [-w/2, w/2]``. Clamping a's counter-clockwise outline
+    coordinate-wise to R (``U = clip(u)``, ``V = clip(v)``) projects each outside part onto R's boundary. The
+    clamped loop lies in R, so it winds zero times around points outside R; around a point of R's interior it
+    winds as a's outline does (the straight segment from a point to its projection never enters R's interior,
+    so the homotopy between the loops avoids that point). Hence ``area(a & b) = loop integral of U dV`` (Green).
+    On an edge ``p + t d``, ``V`` is constant (``dV = 0``) outside the v-crossings ``[tv1, tv2]`` and ``U`` is
+    ``u(t)`` inside the u-crossings ``[tu1, tu2]`` and ``clip(u)`` of the edge's start / end before / after it;
+    the integral is therefore closed-form per edge. Exact: no tolerance, no sort, no special case for touching,
+    identical, contained or zero-size boxes; everything is elementwise on (K, 4) arrays.
     """
     dx, dy = corners_a[..., 0] - frame_b[:, 0:1], corners_a[..., 1] - frame_b[:, 1:2]
     c, s = frame_b[:, 2:3], frame_b[:, 3:4]
-    u, v = dx * c + dy * s, -dx * s + dy * c
+    u0, v0 = dx * c + dy * s, -dx * s + dy * c
     half_l, half_w = frame_b[:, 4:5], frame_b[:, 5:6]
-    u, v = _clamp_path(u, v, -half_l, half_l)
-    v, u = _clamp_path(v, u, -half_w, half_w)
-    area = 0.5 * (u * np.roll(v, -1, axis=1) - np.roll(u, -1, axis=1) * v).sum(axis=1)
-    # Disjoint or touching pairs leave a zero-area outline on b's boundary whose shoelace sum is rounding noise
-    # of order 1e-16 * size^2; anything below 1e-12 * size^2 is that noise, not an overlap.
-    size2 = (np.abs(u).max(axis=1) + np.abs(v).max(axis=1)) ** 2
-    return np.where(area > 1e-12 * size2, area, 0.0)
+    u1, v1 = np.roll(u0, -1, axis=1), np.roll(v0, -1, axis=1)
+    du, dv = u1 - u0, v1 - v0
+    tu1, tu2 = _slab_crossings(u0, du, half_l)
+    tv1, tv2 = _slab_crossings(v0, dv, half_w)
+    # Integral of U over [tv1, tv2], split by [tu1, tu2]: before (clip of the start), inside (u linear), after.
+    m1, m2 = np.maximum(tv1, tu1), np.minimum(tv2, tu2)
+    inside = np.maximum(m2 - m1, 0.0) * (u0 + du * (0.5 * (m1 + m2)))
+    before = np.maximum(np.minimum(tv2, tu1) - tv1, 0.0) * np.clip(u0, -half_l, half_l)
+    after = np.maximum(tv2 - np.maximum(tv1, tu2), 0.0) * np.clip(u1, -half_l, half_l)
+    area = (dv * (inside + before + after)).sum(axis=1)
+    # Disjoint or touching pairs give sums that are rounding noise (measured below 5e-17 * size^2, with size the
+    # extent of a's corners in b's frame); anything below 1e-14 * size^2 is that noise, not an overlap.
+    size2 = (np.abs(u0).max(axis=1) + np.abs(v0).max(axis=1)) ** 2
+    return np.where(area > 1e-14 * size2, area, 0.0)
 
 
 def _candidate_pairs(a: np.ndarray, b: np.ndarray, *, upper_only: bool = False) -> tuple[np.ndarray, np.ndarray]:

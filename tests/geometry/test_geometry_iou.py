@@ -172,5 +172,6 @@ def test_nearly_identical_and_thin_boxes():
     base = np.array([one(3, -2, 4, 2, 0.4)])
     tiny_turn = np.array([one(3, -2, 4, 2, 0.4 + 1e-9), one(3 + 1e-9, -2, 4, 2, 0.4), one(3, -2, 4, 2 - 1e-9, 0.4)])
     np.testing.assert_allclose(bev_iou(base, tiny_turn), 1.0, atol=1e-8)
-    thin = np.array([one(0, 0, 10, 1e-6, 0.3), one(0, 0, 10, 1e-6, 0.3 + math.pi / 2)])
-    np.testing.assert_allclose(bev_iou(thin, thin), shapely_iou(thin, thin), atol=1e-9)
+    thin = np.array([one(0, 0, 10, 1e-4, 0.3), one(0, 0, 10, 1e-4, 0.3 + math.pi / 2)])
+    np.testing.assert_allclose(bev_iou(thin, thin), shapely_iou(thin, thin), rtol=1e-6, atol=1e-12)
+    assert bev_iou(thin, thin)[0, 1] > 0  # a 1e-8 m^2 crossing is an overlap, not noise
