@@ -184,3 +184,14 @@ def test_transform_boxes_with_flip_and_uniform_scale_matches_corners():
     got = boxes_to_corners(moved)
     for a, b in zip(got, corners):  # a reflection reverses the corner order, so compare as point sets
         assert np.linalg.norm(a[:, None] - b[None], axis=-1).min(axis=1).max() < 1e-9
+
+
+def test_points_in_boxes_chunked_equals_single_pass(monkeypatch):
+    import bm2cp.geometry.boxes as boxes_module
+
+    rng = np.random.default_rng(15)
+    boxes = random_boxes(rng, 7)
+    pts = rng.uniform(-35, 35, (500, 4)).astype(np.float32)
+    whole = points_in_boxes(pts, boxes)
+    monkeypatch.setattr(boxes_module, "_POINTS_CHUNK_ELEMENTS", 50)
+    np.testing.assert_array_equal(points_in_boxes(pts, boxes), whole)

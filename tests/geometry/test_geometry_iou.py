@@ -175,3 +175,11 @@ def test_nearly_identical_and_thin_boxes():
     thin = np.array([one(0, 0, 10, 1e-4, 0.3), one(0, 0, 10, 1e-4, 0.3 + math.pi / 2)])
     np.testing.assert_allclose(bev_iou(thin, thin), shapely_iou(thin, thin), rtol=1e-6, atol=1e-12)
     assert bev_iou(thin, thin)[0, 1] > 0  # a 1e-8 m^2 crossing is an overlap, not noise
+
+
+def test_prefilter_keeps_pairs_of_very_different_sizes():
+    rng = np.random.default_rng(14)
+    small = random_boxes(rng, 40, 40.0)
+    big = np.array([one(0, 0, 100, 3, 0.05), one(-20, 10, 2, 60, 0.4), one(35, -30, 0.5, 0.5, 0.0)])
+    np.testing.assert_allclose(bev_iou(big, small), shapely_iou(big, small), atol=1e-12)
+    np.testing.assert_allclose(bev_iou(small, big), shapely_iou(small, big), atol=1e-12)
