@@ -13,7 +13,7 @@ from pathlib import Path
 
 from bm2cp.eval.evaluator import DEFAULT_IOU_THRESHOLDS, evaluate_frames
 from bm2cp.eval.predictions import load_predictions
-from bm2cp.eval.report import format_table, write_result
+from bm2cp.eval.report import check_result_path, format_table, write_result
 
 NAME = "score"
 HELP = "recompute AP at BEV IoU thresholds from a predictions file"
@@ -41,6 +41,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.out is not None:
+        check_result_path(args.out)  # fail before reading a large file
     predictions = load_predictions(args.file)
     thresholds = tuple(dict.fromkeys(args.iou))  # drop repeats, keep order
     result = evaluate_frames(predictions.frames, iou_thresholds=thresholds, global_sort=not args.per_frame_order)

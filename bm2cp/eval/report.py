@@ -10,20 +10,28 @@ from bm2cp.errors import DataFormatError
 from bm2cp.eval.evaluator import EvalResult
 
 
+RESULT_SUFFIXES = (".yaml", ".yml", ".json")
+
+
+def check_result_path(path: str | Path) -> Path:
+    """``path`` as a Path if its suffix names a result format, else DataFormatError (check before a long job)."""
+    path = Path(path)
+    if path.suffix.lower() not in RESULT_SUFFIXES:
+        raise DataFormatError(path, "unknown result format: use a .yaml, .yml or .json file name")
+    return path
+
+
 def write_result(path: str | Path, result: EvalResult, *, extra: dict | None = None) -> None:
     """Write ``result.to_dict()`` (plus ``extra`` top-level keys, e.g. the source file) to ``.yaml``/``.yml``
     or ``.json``, atomically. AP values are fractions in [0, 1]; undefined values are null."""
-    path = Path(path)
+    path = check_result_path(path)
     data = result.to_dict()
     if extra:
         data = {**extra, **data}
-    suffix = path.suffix.lower()
-    if suffix in (".yaml", ".yml"):
-        write_yaml(path, data)
-    elif suffix == ".json":
+    if path.suffix.lower() == ".json":
         write_json(path, data)
     else:
-        raise DataFormatError(path, "unknown result format: use a .yaml, .yml or .json file name")
+        write_yaml(path, data)
 
 
 def _fmt(value: float | None, spec: str) -> str:

@@ -146,3 +146,6 @@ def test_score_command_bad_input(tmp_path, capsys):
     with pytest.raises(SystemExit) as info:
         main(["score", str(tmp_path / "bad.npz"), "--iou", "1.5"])
     assert info.value.code == 2
+    save_predictions(tmp_path / "ok.npz", make_frames())
+    assert main(["score", str(tmp_path / "ok.npz"), "--out", str(tmp_path / "r.txt")]) == 2
+    assert "r.txt" in capsys.readouterr().err and not (tmp_path / "r.txt").exists()
