@@ -1,0 +1,14 @@
+# DAIR-V2X-C sensor settings: one vehicle (64-beam LiDAR, front camera 1920x1080) and one roadside unit at an
+# intersection (elevated LiDAR looking down, camera 1920x1080 pitched down); f = 1900 px (~54 deg).
+name: dair
+format: dair
+world: {layout: grid, blocks_x: 4, blocks_y: 4, block_size_min: 70.0, block_size_max: 110.0}
+traffic: {vehicles_per_100m: 2.5}
+agents: {min_cavs: 1, max_cavs: 1, max_distance: 60.0, rsu_prob: 1.0}
+lidar: {channels: 64, fov_up: 7.0, fov_down: -16.0, azimuth_resolution: 0.3545, max_range: 120.0,
+        mount_x: 0.0, mount_z: 1.9, noise_std: 0.02}
+rsu_lidar: {channels: 64, fov_up: 0.0, fov_down: -40.0, azimuth_resolution: 0.3545, max_range: 120.0, mount_z: 0.0}
+cameras:
+  - {name: front, width: 1920, height: 1080, focal: 1900.0, x: 1.5, y: 0.0, z: 1.6, yaw: 0.0, pitch: 2.0}
+rsu_cameras:
+  - {name: front, width: 1920, height: 1080, focal: 1900.0, x: 0.0, y: 0.0, z: 0.0, yaw: 0.0, pitch: 14.0}

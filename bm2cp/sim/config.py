@@ -1,0 +1,181 @@
+"""Configuration of the synthetic V2X world (dataclasses read from the YAML presets in ``bm2cp/configs/sim``).
+
+Angles in the YAML files are degrees (as in CARLA / OPV2V sensor settings); lengths are metres; times seconds.
+Sensor mounting positions are given in the vehicle body frame (x forward, y left, z up, origin on the ground
+below the box centre) or, for roadside units, relative to the foot of the RSU pole.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Literal
+
+from bm2cp.config import config_from_dict, load_config, read_yaml_mapping
+from bm2cp.errors import ConfigError
+
+
+@dataclass
+class LidarConfig:
+    """A spinning LiDAR: uniform elevation channels (CARLA's model) times uniform azimuth steps.
+
+    The LiDAR is mounted level (no pitch), so GT boxes stay upright in its frame; a roadside unit looks down
+    through a negative ``fov_down`` instead. Dropout follows CARLA: a general random drop plus a drop whose probability rises linearly from 0 at
+    ``dropoff_intensity_limit`` to ``dropoff_zero_intensity`` at intensity 0.
+    """
+
+    channels: int = 32
+    fov_up: float = 2.0
+    fov_down: float = -25.0
+    azimuth_resolution: float = 0.4
+    max_range: float = 80.0
+    min_range: float = 0.8
+    mount_x: float = 0.0
+    mount_y: float = 0.0
+    mount_z: float = 1.9
+    noise_std: float = 0.02
+    dropoff_general_rate: float = 0.1
+    dropoff_intensity_limit: float = 0.2
+    dropoff_zero_intensity: float = 0.3
+    atmosphere_attenuation_rate: float = 0.004
+
+    def __post_init__(self) -> None:
+        if self.channels < 1 or self.azimuth_resolution <= 0 or self.max_range <= self.min_range:
+            raise ValueError("lidar needs channels >= 1, azimuth_resolution > 0 and max_range > min_range")
+        if self.fov_up <= self.fov_down:
+            raise ValueError(f"lidar fov_up {self.fov_up} must exceed fov_down {self.fov_down}")
+
+
+@dataclass
+class CameraConfig:
+    """A pinhole camera: image size, focal length in pixels (principal point at the image centre), mount pose.
+
+    ``yaw`` / ``pitch`` (degrees, ours: yaw CCW about z, pitch positive = nose down) rotate the camera's viewing
+    direction away from the mount frame's x axis.
+    """
+
+    name: str = "camera0"
+    width: int = 800
+    height: int = 600
+    focal: float = 335.64
+    x: float = 2.5
+    y: float = 0.0
+    z: float = 1.0
+    yaw: float = 0.0
+    pitch: float = 0.0
+
+    def __post_init__(self) -> None:
+        if self.width < 8 or self.height < 8 or self.focal <= 0:
+            raise ValueError(f"camera {self.name}: width/height must be >= 8 and focal > 0")
+
+
+@dataclass
+class WorldConfig:
+    """Road network and roadside clutter."""
+
+    layout: Literal["grid", "ring"] = "grid"
+    blocks_x: int = 3
+    blocks_y: int = 3
+    block_size_min: float = 70.0
+    block_size_max: float = 100.0
+    ring_radius: float = 90.0
+    lanes_per_direction: int = 2
+    lane_width: float = 3.5
+    parking_width: float = 2.6
+    sidewalk_width: float = 4.0
+    kerb_height: float = 0.15
+    building_gap_prob: float = 0.15
+    building_height_min: float = 6.0
+    building_height_max: float = 30.0
+    wall_prob: float = 0.5
+    tree_spacing: float = 14.0
+    pole_spacing: float = 30.0
+    parked_fraction: float = 0.35
+
+
+@dataclass
+class TrafficConfig:
+    """Moving traffic: density, desired speeds, car-following (IDM) parameters, class mix, signal timing."""
+
+    vehicles_per_100m: float = 2.5
+    speed_min: float = 7.0
+    speed_max: float = 13.0
+    turn_speed: float = 5.5
+    idm_accel: float = 2.0
+    idm_decel: float = 3.0
+    idm_gap: float = 2.5
+    idm_headway: float = 1.2
+    class_weights: dict[str, float] = field(
+        default_factory=lambda: {"car": 0.55, "suv": 0.25, "van": 0.1, "truck": 0.06, "bus": 0.04})
+    signal_green: float = 12.0
+    signal_all_red: float = 3.0
+    warmup_steps: int = 30
+    dt: float = 0.1
+
+
+@dataclass
+class AgentsConfig:
+    """Connected vehicles (CAVs) and roadside units (RSUs)."""
+
+    min_cavs: int = 2
+    max_cavs: int = 4
+    max_distance: float = 60.0
+    rsu_prob: float = 0.3
+    rsu_height: float = 5.5
+    rsu_offset: float = 1.0
+
+    def __post_init__(self) -> None:
+        if not 1 <= self.min_cavs <= self.max_cavs:
+            raise ValueError("agents need 1 <= min_cavs <= max_cavs")
+
+
+@dataclass
+class RenderConfig:
+    """Camera shading: sun (direction drawn per scenario), ambient light, shadows, haze, sensor noise."""
+
+    sun_elevation_min: float = 25.0
+    sun_elevation_max: float = 65.0
+    sun_intensity: float = 1.0
+    ambient: float = 0.38
+    shadows: bool = True
+    haze_distance: float = 700.0
+    pixel_noise: float = 2.0
+
+
+@dataclass
+class SimConfig:
+    """A whole simulator preset."""
+
+    name: str = "opv2v-lite"
+    format: Literal["opv2v", "dair"] = "opv2v"
+    world: WorldConfig = field(default_factory=WorldConfig)
+    traffic: TrafficConfig = field(default_factory=TrafficConfig)
+    agents: AgentsConfig = field(default_factory=AgentsConfig)
+    lidar: LidarConfig = field(default_factory=LidarConfig)
+    rsu_lidar: LidarConfig = field(default_factory=lambda: LidarConfig(fov_up=0.0, fov_down=-40.0, mount_z=0.0))
+    cameras: list[CameraConfig] = field(default_factory=list)
+    rsu_cameras: list[CameraConfig] = field(default_factory=list)
+    render: RenderConfig = field(default_factory=RenderConfig)
+    frame_stride: int = 1
+    pcd_encoding: Literal["ascii", "binary"] = "binary"
+    write_depth: bool = True
+
+
+def preset_names() -> list[str]:
+    """Names of the presets shipped as package data."""
+    folder = resources.files("bm2cp") / "configs" / "sim"
+    return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".yaml"))
+
+
+def load_sim_config(name_or_path: str, overrides: list[str] | None = None) -> SimConfig:
+    """A preset name (``opv2v-lite``, ...) or a YAML path -> :class:`SimConfig`, with ``KEY=VALUE`` overrides."""
+    path = Path(name_or_path)
+    if path.suffix in (".yaml", ".yml") or path.exists():
+        return load_config(SimConfig, path, overrides)
+    folder = resources.files("bm2cp") / "configs" / "sim"
+    entry = folder / f"{name_or_path}.yaml"
+    if not entry.is_file():
+        raise ConfigError(f"unknown simulator preset {name_or_path!r}; known: {preset_names()}")
+    with resources.as_file(entry) as p:
+        return config_from_dict(SimConfig, read_yaml_mapping(p), str(p), overrides)

@@ -1,0 +1,173 @@
+"""Running many scenarios: process pool, shards, progress bar, resume, and the dataset writers.
+
+Progress is recorded in ``<out>/.simulate/``: ``config.yaml`` (the resolved preset; a resumed run must use the
+same one) and one ``<split>/<scenario>.done`` marker per finished scenario, written only after every file of
+the scenario (and, for DAIR, the ``data_info.json`` that lists it) is on disk. A resumed run skips scenarios
+with a marker and regenerates any other one from scratch (the data are deterministic, so rewritten files are
+identical). OPV2V scenarios are written by the worker processes themselves; DAIR-V2X-C keeps one index for the
+whole dataset, so workers stream their frames to the parent, which owns the single :class:`DAIRWriter`.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import queue as queue_mod
+import traceback
+from dataclasses import dataclass
+from pathlib import Path
+
+import yaml
+from tqdm import tqdm
+
+from bm2cp.config import config_to_dict
+from bm2cp.errors import ConfigError
+from bm2cp.sim.config import SimConfig
+from bm2cp.sim.scenario import ScenarioSimulator, ScenarioSpec, make_spec
+
+_DONE = ".simulate"
+
+
+@dataclass
+class RunPlan:
+    """Which scenarios a run makes: per split a count, frames per scenario, base seed, shard ``i`` of ``n``."""
+
+    counts: dict[str, int]
+    frames: int
+    seed: int
+    shard: tuple[int, int] = (0, 1)
+
+    def specs(self) -> list[ScenarioSpec]:
+        out = []
+        for split, count in self.counts.items():
+            out += [make_spec(self.seed, split, i, self.frames) for i in range(count)]
+        i, n = self.shard
+        return [s for k, s in enumerate(out) if k % n == i]
+
+
+def _marker(out: Path, spec: ScenarioSpec) -> Path:
+    return out / _DONE / spec.split / f"{spec.name}.done"
+
+
+def _mark_done(out: Path, spec: ScenarioSpec) -> None:
+    path = _marker(out, spec)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(yaml.safe_dump({"seed": spec.seed, "index": spec.index, "frames": spec.frames}))
+    tmp.replace(path)
+
+
+def _check_config(out: Path, cfg: SimConfig) -> None:
+    path = out / _DONE / "config.yaml"
+    current = yaml.safe_dump(config_to_dict(cfg), sort_keys=True)
+    if path.is_file():
+        if path.read_text() != current:
+            raise ConfigError(f"{out}: was generated with another simulator config ({path}); "
+                              "use a new --out folder or the same preset and overrides")
+        return
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(current)
+    tmp.replace(path)
+
+
+def _protocol(cfg: SimConfig, spec: ScenarioSpec) -> dict:
+    return {"simulator": "bm2cp.sim", "preset": cfg.name, "seed": spec.seed, "split": spec.split,
+            "index": spec.index, "frames": spec.frames, "frame_rate_hz": 10, "config": config_to_dict(cfg)}
+
+
+def _opv2v_job(args: tuple[SimConfig, ScenarioSpec, str]) -> tuple[str, int]:
+    from bm2cp.data.opv2v import OPV2VWriter
+
+    cfg, spec, out = args
+    writer = OPV2VWriter(out, pcd_encoding=cfg.pcd_encoding)
+    sim = ScenarioSimulator(cfg=cfg, spec=spec)
+    n = 0
+    for sf in sim.frames():
+        writer.write_frame(sf.frame)
+        n += 1
+    writer.write_protocol(spec.split, spec.name, _protocol(cfg, spec))
+    _mark_done(Path(out), spec)
+    return spec.name, n
+
+
+def _dair_worker(cfg: SimConfig, specs: list[ScenarioSpec], queue) -> None:
+    try:
+        for spec in specs:
+            for sf in ScenarioSimulator(cfg=cfg, spec=spec).frames():
+                queue.put(("frame", spec.name, sf.frame))
+            queue.put(("done", spec.name, None))
+    except Exception:  # report to the parent, which owns the writer and the exit code
+        queue.put(("error", None, traceback.format_exc()))
+    queue.put(("exit", None, None))
+
+
+def run_plan(*, cfg: SimConfig, plan: RunPlan, out: str | Path, workers: int = 1, progress: bool = True) -> dict:
+    """Generate every unfinished scenario of ``plan``; returns {"done": n, "skipped": n, "frames": n}."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    _check_config(out, cfg)
+    specs = plan.specs()
+    todo = [s for s in specs if not _marker(out, s).is_file()]
+    skipped = len(specs) - len(todo)
+    bar = tqdm(total=len(todo) * plan.frames, unit="frame", desc=f"simulate {cfg.name}", disable=not progress)
+    frames = 0
+    workers = max(1, min(workers, len(todo))) if todo else 1
+    if cfg.format == "opv2v":
+        jobs = [(cfg, s, str(out)) for s in todo]
+        if workers == 1:
+            results = map(_opv2v_job, jobs)
+            for _, n in results:
+                frames += n
+                bar.update(n)
+        else:
+            with mp.get_context("spawn").Pool(workers) as pool:
+                for _, n in pool.imap_unordered(_opv2v_job, jobs):
+                    frames += n
+                    bar.update(n)
+    else:
+        frames = _run_dair(cfg, todo, out, workers, bar)
+    bar.close()
+    return {"done": len(todo), "skipped": skipped, "frames": frames}
+
+
+def _run_dair(cfg: SimConfig, todo: list[ScenarioSpec], out: Path, workers: int, bar) -> int:
+    from bm2cp.data.dair import DAIRWriter
+
+    by_name = {s.name: s for s in todo}
+    writer = DAIRWriter(out)
+    frames = 0
+    ctx = mp.get_context("spawn")
+    queue = ctx.Queue(maxsize=8)
+    procs = [ctx.Process(target=_dair_worker, args=(cfg, todo[w::workers], queue), daemon=True)
+             for w in range(workers)]
+    for p in procs:
+        p.start()
+    alive = len(procs)
+    try:
+        while alive:
+            try:
+                kind, name, frame = queue.get(timeout=10.0)
+            except queue_mod.Empty:
+                if not any(p.is_alive() for p in procs):
+                    raise RuntimeError("simulator workers exited without finishing") from None
+                continue
+            if kind == "error":
+                raise RuntimeError(f"a simulator worker failed:\n{frame}")
+            if kind == "frame":
+                writer.write_frame(frame)
+                frames += 1
+                bar.update(1)
+            elif kind == "done":
+                writer.close()  # the index now lists every frame of this scenario
+                _mark_done(out, by_name[name])
+            else:
+                alive -= 1
+    finally:
+        for p in procs:
+            p.join(timeout=1.0)
+            if p.is_alive():
+                p.terminate()
+    for p in procs:
+        if p.exitcode not in (0, None):
+            raise RuntimeError(f"a simulator worker failed (exit code {p.exitcode})")
+    return frames
