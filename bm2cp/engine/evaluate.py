@@ -23,6 +23,7 @@ from bm2cp.engine.fusion_switch import current_strategy, switch_fusion
 from bm2cp.engine.inference import gather_frames, run_inference
 from bm2cp.engine.sampling import ShardSampler
 from bm2cp.eval.report import format_table
+from bm2cp.errors import ConfigError
 
 
 @dataclass(kw_only=True)
@@ -99,6 +100,8 @@ def evaluate_checkpoint(
             strategy = switch_fusion(model, req.fusion, model_name=cfg.model.name)
         model.to(device)
         dataset = build_dataset(cfg, split, training=False, modalities=builders.model_modalities(model))
+        if len(dataset) == 0:
+            raise ConfigError(f"{cfg.data.dataset_root}: split {split!r} has no frames to evaluate")
         shard = ShardSampler(len(dataset), rank=info.rank, world_size=info.world_size)
         loader = DataLoader(dataset, batch_size=cfg.optim.batch_size, sampler=shard, collate_fn=build_collate(cfg),
                             num_workers=cfg.data.num_workers, pin_memory=device.type == "cuda",

@@ -8,7 +8,6 @@ the mean of the feature values alone (the paper's ``|F|_0``) is reported next to
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Sequence
@@ -77,6 +76,3 @@ def write_predictions(path: str | Path, frames: Sequence[FrameResult], *, split:
                                              num_elements=float(f.num_elements), num_bytes=float(f.num_bytes))
                             for i, f in zip(ids, frames)], metadata=metadata)
 
-
-def nan_to_none(value: float | None) -> float | None:
-    return None if value is None or (isinstance(value, float) and math.isnan(value)) else value

@@ -267,7 +267,8 @@ class _Trainer:
         self.last_metrics = result.metrics()
         self.log.record("val", self.state.step, self.state.epoch, self.last_metrics)
         value = self.last_metrics.get(self.cfg.run.best_metric)
-        if value is not None and (self.state.best_value is None or value > self.state.best_value):
+        if value is not None and math.isfinite(value) and (self.state.best_value is None
+                                                           or value > self.state.best_value):
             # Recorded before the epoch-end checkpoint is written, so that checkpoint knows it is the best.
             self.state.best_value, self.state.best_step = value, self.state.step
             self.pending_best = True

@@ -52,7 +52,9 @@ def test_two_gloo_processes_end_identical(tmp_path):
     assert proc.returncode == 0, proc.stderr[-3000:]
     r0, r1 = load_file(str(run / "rank0.safetensors")), load_file(str(run / "rank1.safetensors"))
     assert r0.keys() == r1.keys() and all(torch.equal(r0[k], r1[k]) for k in r0)
-    assert not (run / "rank1").exists() and len(CheckpointManager(directory=run / "checkpoints").step_dirs()) >= 1
+    assert len(CheckpointManager(directory=run / "checkpoints").step_dirs()) >= 1
+    log = (run / "train.log").read_text()
+    assert log.count("model tiny:") == 1 and "2 process(es)" in log  # rank 0 alone writes the log
     # rank 0 alone logged: one line per step, 12 samples / 2 ranks = 6 steps per epoch
     steps = [r["step"] for r in read_metrics(run) if r["kind"] == "train"]
     assert steps == list(range(1, 13))

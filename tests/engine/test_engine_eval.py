@@ -4,7 +4,6 @@ checkpoint/model mismatch, missing paths, --fusion refusal."""
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import pytest
 import torch

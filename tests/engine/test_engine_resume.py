@@ -72,13 +72,13 @@ def hook(state):
     if state.step == int(sys.argv[2]):
         os.kill(os.getpid(), signal.SIGKILL)
 
-train(tiny_config(ckpt_interval=3), run_dir=sys.argv[1], factory=tiny_factory, on_step=hook,
-      resume=len(sys.argv) > 3)
+train(tiny_config(ckpt_interval=3), run_dir=sys.argv[1], factory=tiny_factory, on_step=hook)
 """
 
 
-def test_resume_after_kill_9(tmp_path):
-    """A real SIGKILL in the middle of the second epoch, then ``resume``: same trajectory as the reference."""
+def test_resume_after_kill_9(reference, tmp_path):
+    """A real SIGKILL in the middle of the second epoch, then ``resume``: same trajectory as the reference
+    (checkpoint intervals differ from the reference's: saving a checkpoint draws no random numbers)."""
     script = tmp_path / "run_tiny.py"
     script.write_text(textwrap.dedent(SCRIPT))
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(HERE), os.environ.get("PYTHONPATH", "")])}
@@ -86,13 +86,9 @@ def test_resume_after_kill_9(tmp_path):
     killed = subprocess.run([sys.executable, str(script), str(run), "8"], env=env, capture_output=True, text=True)
     assert killed.returncode == -signal.SIGKILL, killed.stderr
     assert max(s for s, _ in _train_losses(run)) == 8  # logged past the step-6 checkpoint, then killed
-    done = subprocess.run([sys.executable, str(script), str(run), "-1", "resume"], env=env, capture_output=True,
-                          text=True)
-    assert done.returncode == 0, done.stderr
+    assert CheckpointManager(directory=run / "checkpoints").last().name == "step-00000006"
+    train(tiny_config(ckpt_interval=3), run_dir=run, factory=tiny_factory, resume=True)
     assert "resumed from" in (run / "train.log").read_text()
-
-    ref = tmp_path / "ref"
-    train(tiny_config(ckpt_interval=3), run_dir=ref, factory=tiny_factory)
-    assert _train_losses(run) == _train_losses(ref)
-    a, b = _final_weights(ref), _final_weights(run)
+    assert _train_losses(run) == _train_losses(reference)
+    a, b = _final_weights(reference), _final_weights(run)
     assert all(torch.equal(a[k], b[k]) for k in a)
