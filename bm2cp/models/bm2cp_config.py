@@ -14,7 +14,7 @@ from typing import Any, Literal
 
 from bm2cp.config import config_from_dict, read_yaml_mapping
 from bm2cp.errors import ConfigError
-from bm2cp.models.config import CONFIG_DIR, SCALES, BackboneConfig, FusionConfig, GridConfig, HeadConfig, PillarConfig
+from bm2cp.models.config import CONFIG_DIR, SCALES, DetectorConfig
 
 
 @dataclass(kw_only=True)
@@ -75,20 +75,26 @@ class CollabSettings:
     strategy: Literal["attention", "max", "concat"] = "attention"
 
 
-@dataclass(kw_only=True)
-class BM2CPConfig:
-    """All BM2CP settings."""
+#: Top-level keys of the BM2CP sections; every other key belongs to DETECTOR's :class:`DetectorConfig`.
+BM2CP_SECTIONS = ("camera", "modal", "preference", "collab")
 
-    scale: Literal["lite", "full"] = "lite"
-    grid: GridConfig = field(default_factory=GridConfig)
-    pillars: PillarConfig = field(default_factory=PillarConfig)
-    backbone: BackboneConfig = field(default_factory=BackboneConfig)
-    head: HeadConfig = field(default_factory=HeadConfig)
-    fusion: FusionConfig = field(default_factory=FusionConfig)
+
+@dataclass(kw_only=True)
+class BM2CPSections:
+    """The BM2CP-specific sections."""
+
     camera: CameraSettings = field(default_factory=CameraSettings)
     modal: ModalSettings = field(default_factory=ModalSettings)
     preference: PreferenceSettings = field(default_factory=PreferenceSettings)
     collab: CollabSettings = field(default_factory=CollabSettings)
+
+
+@dataclass(kw_only=True)
+class BM2CPConfig:
+    """All BM2CP settings: the shared detector's (grid, pillars, backbone, head, fusion, ...) and BM2CP's."""
+
+    detector: DetectorConfig = field(default_factory=DetectorConfig)
+    bm2cp: BM2CPSections = field(default_factory=BM2CPSections)
 
 
 def _merge(base: dict, over: dict) -> dict:
@@ -99,7 +105,11 @@ def _merge(base: dict, over: dict) -> dict:
 
 
 def bm2cp_config(params: dict[str, Any] | None = None) -> BM2CPConfig:
-    """``pointpillars_<scale>.yaml`` (less its Where2comm ``comm`` section) < ``bm2cp_<scale>.yaml`` < ``params``."""
+    """``pointpillars_<scale>.yaml`` (less its Where2comm ``comm`` section) < ``bm2cp_<scale>.yaml`` < ``params``.
+
+    ``params`` is one flat mapping (as for the PointPillars baselines): the keys of :data:`BM2CP_SECTIONS` go to
+    the BM2CP sections, the others to :class:`DetectorConfig`; unknown keys raise :class:`ConfigError`.
+    """
     params = dict(params or {})
     scale = params.get("scale", "lite")
     if scale not in SCALES:
@@ -108,6 +118,9 @@ def bm2cp_config(params: dict[str, Any] | None = None) -> BM2CPConfig:
     base.pop("comm", None)
     path = CONFIG_DIR / f"bm2cp_{scale}.yaml"
     data = _merge(_merge(base, read_yaml_mapping(path)), params)
-    return config_from_dict(BM2CPConfig, data, source=f"{path} + model.params")
-
-
+    source = f"{path} + model.params"
+    ours = {k: data.pop(k) for k in BM2CP_SECTIONS if k in data}
+    return BM2CPConfig(
+        detector=config_from_dict(DetectorConfig, data, source=source),
+        bm2cp=config_from_dict(BM2CPSections, ours, source=source),
+    )

@@ -28,7 +28,6 @@ from bm2cp.models.bm2cp_config import BM2CPConfig, _merge, bm2cp_config
 from bm2cp.models.camera.depth_loss import DepthLoss
 from bm2cp.models.camera.lss import LiftSplatEncoder
 from bm2cp.models.comm.preference import PreferenceCommunication
-from bm2cp.models.config import DetectorConfig
 from bm2cp.models.detector import CollaborativeDetector
 from bm2cp.models.fusion.attention import AttentionFusion
 from bm2cp.models.fusion.collab import ConcatFusion, MaxFusion
@@ -38,22 +37,20 @@ from bm2cp.models.zoo import anchor_head, bev_backbone, pillar_encoder, register
 
 
 def _collab(cfg: BM2CPConfig, channels: int) -> CollabFusion:
-    s = cfg.collab.strategy
+    s = cfg.bm2cp.collab.strategy
     if s == "attention":
-        return AttentionFusion(channels=channels, heads=cfg.fusion.attention_heads)
+        return AttentionFusion(channels=channels, heads=cfg.detector.fusion.attention_heads)
     if s == "max":
         return MaxFusion(channels=channels)
-    return ConcatFusion(channels=channels)
+    return ConcatFusion(channels=channels, bn_momentum=cfg.detector.bn_momentum)
 
 
 def build_bm2cp_from_config(cfg: BM2CPConfig) -> CollaborativeDetector:
     """The BM2CP detector of a resolved config."""
-    shared = DetectorConfig(
-        scale=cfg.scale, grid=cfg.grid, pillars=cfg.pillars, backbone=cfg.backbone, head=cfg.head, fusion=cfg.fusion
-    )
+    shared, ours = cfg.detector, cfg.bm2cp
     lidar = pillar_encoder(shared)
     channels = lidar.out_channels
-    cam_cfg = cfg.camera
+    cam_cfg = ours.camera
     camera = None
     try:
         if cam_cfg.enabled:
@@ -65,15 +62,15 @@ def build_bm2cp_from_config(cfg: BM2CPConfig) -> CollaborativeDetector:
                 share_depth_with=cam_cfg.share_depth_with, occupancy_eps=cam_cfg.occupancy_eps,
             )
         modal = BM2CPModalFusion(
-            channels=channels, strategy=cfg.modal.strategy, num_heads=cfg.modal.num_heads,
-            token_grid=tuple(cfg.modal.token_grid), filter_threshold=cfg.modal.filter_threshold,
+            channels=channels, strategy=ours.modal.strategy, num_heads=ours.modal.num_heads,
+            token_grid=tuple(ours.modal.token_grid), filter_threshold=ours.modal.filter_threshold,
         )
         backbone = bev_backbone(shared, in_channels=channels)
         head_channels = backbone.out_channels
         fusion = _collab(cfg, head_channels)
     except ValueError as exc:
         raise ConfigError(f"bm2cp: {exc}") from None
-    p = cfg.preference
+    p = ours.preference
     comm = PreferenceCommunication(
         hybrid_threshold=p.hybrid_threshold, lidar_threshold=p.lidar_threshold, camera_threshold=p.camera_threshold,
         normal_threshold=p.normal_threshold, no_hybrid_threshold=p.no_hybrid_threshold,

@@ -91,3 +91,19 @@ def test_share_with_ego_only_and_missing_lidar():
     no_coop_lidar = CooperativeDepth(bins=bins, mode="all")(**scene)
     assert {(m.sender, m.receiver) for m in no_coop_lidar.messages[0]} == {(0, 1)}
     assert int((no_coop_lidar.source[0] == SOURCE_NEARBY).sum()) == 0
+
+
+def test_depth_loss_is_cross_entropy_on_target_pixels_only():
+    from bm2cp.models.camera.depth_loss import depth_cross_entropy
+
+    torch.manual_seed(0)
+    logits = torch.randn(1, 2, 5, 2, 3, requires_grad=True)  # (A, N_cam, D, h, w)
+    target = torch.full((1, 2, 2, 3), -1, dtype=torch.long)
+    target[0, 0, 1, 2], target[0, 1, 0, 0] = 3, 0
+    got = depth_cross_entropy(logits, target)
+    ref = -(torch.log_softmax(logits[0, 0, :, 1, 2], 0)[3] + torch.log_softmax(logits[0, 1, :, 0, 0], 0)[0]) / 2
+    assert torch.allclose(got, ref)
+    got.backward()
+    assert float(logits.grad[0, 0, :, 0, 0].abs().sum()) == 0.0 and float(logits.grad[0, 0, :, 1, 2].abs().sum()) > 0
+    none = depth_cross_entropy(logits, torch.full_like(target, -1))
+    assert float(none) == 0.0 and none.requires_grad

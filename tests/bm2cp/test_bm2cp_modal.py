@@ -49,8 +49,9 @@ def test_biased_fusion_per_category():
         ref = fusion.hybrid.weight[:, :, 0, 0] @ torch.cat([gate * vc, vl]) + fusion.hybrid.bias
         assert torch.allclose(out.bev[0, :, iy, ix], ref, atol=1e-5)
     # Camera-only: exactly 0 or the camera feature, decided by the filter's weight > 0.5.
-    weight, _ = fusion.filter(lidar=v_l, lidar_occupied=lidar.occupancy > 0, camera=v_c,
-                              camera_only=out.modality == C_)
+    with torch.no_grad():
+        weight, _ = fusion.filter(lidar=v_l, lidar_occupied=lidar.occupancy > 0, camera=v_c,
+                                  camera_only=out.modality == C_)
     for iy, ix in ((0, 2), (1, 1)):
         keep = float(weight[0, 0, iy, ix]) > 0.5
         assert torch.equal(out.bev[0, :, iy, ix], v_c[0, :, iy, ix] if keep else torch.zeros(4))

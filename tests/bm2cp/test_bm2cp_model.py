@@ -1,0 +1,106 @@
+import itertools
+
+import pytest
+import torch
+
+from bm2cp.models.camera.lss import BM2CPCameraFeatures
+from bm2cp.models.parts import CellModality
+from bm2cp.models.zoo import build_model
+from bm2cp_testkit import make_batch
+
+TINY = {"camera": {"widths": [8, 16, 16], "head_channels": 16, "num_bins": 12}, "modal": {"token_grid": [4, 8]}}
+SENSORS = {"lidar": (True, False), "camera": (False, True), "both": (True, True)}
+
+
+@pytest.fixture(scope="module")
+def model():
+    torch.manual_seed(0)
+    return build_model("bm2cp", TINY)
+
+
+def _grad_norm(module):
+    return sum(float(p.grad.abs().sum()) for p in module.parameters() if p.grad is not None)
+
+
+@pytest.mark.parametrize("ego,nearby", list(itertools.product(SENSORS, SENSORS)))
+def test_forward_backward_with_every_missing_sensor_combination(model, ego, nearby):
+    lidar = [SENSORS[ego][0]] + [SENSORS[nearby][0]] * 2
+    camera = [SENSORS[ego][1]] + [SENSORS[nearby][1]] * 2
+    batch = make_batch(record_len=(3,), lidar=lidar, camera=camera, num_points=800, seed=7)
+    model.train()
+    model.zero_grad()
+    out = model(batch)
+    loss = model.loss(out, batch)
+    assert torch.isfinite(loss.total)
+    loss.total.backward()
+    assert all(torch.isfinite(p.grad).all() for p in model.parameters() if p.grad is not None)
+    assert _grad_norm(model.head) > 0
+    if any(camera):
+        assert _grad_norm(model.camera_encoder.encoder.image_head) > 0  # camera features reach the loss
+    # Depth messages: only from agents with LiDAR, only to agents with a camera; BEV messages: one per collaborator.
+    for m in out.messages[0]:
+        if m.kind == "depth":
+            assert lidar[m.sender] and camera[m.receiver] and m.sender != m.receiver
+    assert sorted(m.sender for m in out.messages[0] if m.kind == "bev") == [1, 2]
+    # Without hybrid cells (one modality only) the preference threshold is uniformly 0.5: nothing below 0.5 sent.
+    cam = out.camera
+    assert cam is None or isinstance(cam, BM2CPCameraFeatures)
+    if ego == nearby != "both":
+        conf = out.agent_head.confidence()
+        assert bool(torch.all(conf[1:][out.comm_mask[1:] > 0] > 0.5))
+
+
+def test_no_cameras_at_all_one_agent_and_two_samples(model):
+    model.train()
+    batch = make_batch(record_len=(1, 2), camera=[False] * 3, num_points=600, seed=2)
+    assert batch.cameras is None
+    out = model(batch)
+    model.loss(out, batch).total.backward()
+    assert out.messages[0] == [] and [m.kind for m in out.messages[1]] == ["bev"]
+    # A LiDAR-only model (no camera encoder) reads the same batch; the fused map's cells are LiDAR or normal.
+    lidar_only = build_model("bm2cp_lidar_only", TINY)
+    fused = lidar_only.modal_fusion(lidar_only.lidar_encoder(batch.points), None)
+    assert set(fused.modality.unique().tolist()) <= {int(CellModality.LIDAR), int(CellModality.NORMAL)}
+
+
+@pytest.mark.parametrize(
+    "name",
+    ["bm2cp_modal_equal", "bm2cp_modal_none", "bm2cp_depth_none", "bm2cp_depth_ego", "bm2cp_collab_max",
+     "bm2cp_collab_concat"],
+)
+def test_ablation_variants_run(name):
+    torch.manual_seed(0)
+    m = build_model(name, TINY).eval()
+    batch = make_batch(record_len=(2,), num_points=600, seed=4)
+    with torch.no_grad():
+        out = m(batch)
+        dets = m.postprocess(out, batch)
+    assert len(dets) == 1 and out.head.cls_logits.shape[0] == 1
+    depth_msgs = [x for x in out.messages[0] if x.kind == "depth"]
+    assert (len(depth_msgs) > 0) == (name not in ("bm2cp_depth_none", "bm2cp_depth_ego"))
+
+
+def test_overfit_with_cameras_learning():
+    """Ego camera only, collaborator LiDAR only: the ego's image branch is its only sensor and its depth comes
+    entirely from the collaborator's LiDAR; detection and depth losses must fall on a fixed batch."""
+    torch.manual_seed(0)
+    m = build_model("bm2cp", TINY).train()
+    batch = make_batch(record_len=(2,), lidar=[False, True], camera=[True, False], num_points=1500, seed=11,
+                       height=32, width=64)
+    opt = torch.optim.Adam(m.parameters(), lr=3e-3)
+    first = last = None
+    cam_before = [p.detach().clone() for p in m.camera_encoder.parameters()]
+    for _ in range(25):
+        opt.zero_grad()
+        out = m(batch)
+        loss = m.loss(out, batch)
+        loss.total.backward()
+        opt.step()
+        first = first or loss.terms
+        last = loss.terms
+    target = out.camera.depth_target[0]
+    assert int((target >= 0).sum()) > 10 and bool(torch.all(out.camera.depth_source[0][target >= 0] == 2))
+    assert last["depth"] < 0.5 * first["depth"], (first, last)
+    assert last["total"] < 0.5 * first["total"], (first, last)
+    moved = sum(float((p.detach() - q).abs().sum()) for p, q in zip(m.camera_encoder.parameters(), cam_before))
+    assert moved > 0
