@@ -91,7 +91,10 @@ class FusionConfig:
 
 @dataclass(kw_only=True)
 class DetectorConfig:
+    """``bn_momentum``: BatchNorm momentum of every part (0.01 full, 0.1 lite: see ResNetBEVBackbone)."""
+
     scale: Literal["lite", "full"] = "lite"
+    bn_momentum: float = 0.01
     grid: GridConfig = field(default_factory=GridConfig)
     pillars: PillarConfig = field(default_factory=PillarConfig)
     backbone: BackboneConfig = field(default_factory=BackboneConfig)

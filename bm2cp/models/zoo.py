@@ -76,6 +76,7 @@ def pillar_encoder(cfg: DetectorConfig) -> PillarEncoder:
     return PillarEncoder(
         grid=cfg.grid.spec(), out_channels=p.channels, max_points=p.max_points,
         max_pillars_train=p.max_pillars_train, max_pillars_test=p.max_pillars_test, sample_train=p.sample_train,
+        bn_momentum=cfg.bn_momentum,
     )
 
 
@@ -85,7 +86,7 @@ def bev_backbone(cfg: DetectorConfig, *, in_channels: int) -> ResNetBEVBackbone:
         return ResNetBEVBackbone(
             in_channels=in_channels, layers=b.layers, strides=b.strides, filters=b.filters,
             upsample_strides=b.upsample_strides, upsample_filters=b.upsample_filters,
-            shrink_channels=b.shrink_channels, shrink_kernel=b.shrink_kernel,
+            shrink_channels=b.shrink_channels, shrink_kernel=b.shrink_kernel, bn_momentum=cfg.bn_momentum,
         )
     except ValueError as exc:
         raise ConfigError(f"backbone: {exc}") from None
@@ -165,7 +166,7 @@ def fcooper(params: dict[str, Any]) -> CollaborativeDetector:
 def concat(params: dict[str, Any]) -> CollaborativeDetector:
     """Dense BEV features, [ego, max of collaborators] concatenated and mixed by a 1x1 conv."""
     return pointpillars(params, share="features", communication=lambda cfg: DenseCommunication(),
-                        fusion=lambda cfg, c: ConcatFusion(channels=c))
+                        fusion=lambda cfg, c: ConcatFusion(channels=c, bn_momentum=cfg.bn_momentum))
 
 
 @register("attention")

@@ -12,11 +12,17 @@ import torch
 from bm2cp.data.sample import Batch
 from bm2cp.geometry.poses import pose_from_xyz_yaw
 
-LITE_RANGE = (-51.2, -25.6, -3.0, 51.2, 25.6, 1.0)
 GROUND_Z = -1.78
 
+#: Overrides of the lite preset that keep the tests fast: a 64 x 32 m range (80 x 40 cells) and thin layers.
+TINY = {
+    "grid": {"pc_range": [-32.0, -16.0, -3.0, 32.0, 16.0, 1.0]},
+    "pillars": {"channels": 16},
+    "backbone": {"layers": [1, 1, 1], "filters": [16, 32, 64], "upsample_filters": [16, 16, 16]},
+}
 
-def random_boxes(rng: np.random.Generator, n: int, *, margin: float = 4.0, extent=(40.0, 20.0)) -> np.ndarray:
+
+def random_boxes(rng: np.random.Generator, n: int, *, margin: float = 4.0, extent=(26.0, 12.0)) -> np.ndarray:
     """(n, 7) non-overlapping car boxes inside ``[-extent, extent]`` (ego frame)."""
     boxes: list[np.ndarray] = []
     while len(boxes) < n:
@@ -45,19 +51,19 @@ def surface_points(rng: np.random.Generator, boxes: np.ndarray, per_box: int) ->
 
 def make_sample(
     rng: np.random.Generator, *, num_agents: int, num_boxes: int, empty_agents: tuple[int, ...] = (),
-    no_lidar_agents: tuple[int, ...] = (), per_box: int = 150, ground: int = 1500,
+    no_lidar_agents: tuple[int, ...] = (), per_box: int = 150, ground: int = 1500, extent=(26.0, 12.0),
 ) -> tuple[list[torch.Tensor | None], torch.Tensor, torch.Tensor]:
     """Points of every agent (own frames), (A, 4, 4) agent -> ego transforms and (M, 7) ego-frame GT."""
-    boxes = random_boxes(rng, num_boxes)
+    boxes = random_boxes(rng, num_boxes, extent=extent)
     world = np.concatenate(
         [
             surface_points(rng, boxes, per_box),
-            np.stack([rng.uniform(-60, 60, ground), rng.uniform(-30, 30, ground), np.full(ground, GROUND_Z)], 1),
+            np.stack([rng.uniform(-40, 40, ground), rng.uniform(-20, 20, ground), np.full(ground, GROUND_Z)], 1),
         ]
     )
     points, to_ego = [], []
     for a in range(num_agents):
-        t = np.eye(4) if a == 0 else pose_from_xyz_yaw(rng.uniform(-15, 15), rng.uniform(-6, 6), 0.0, rng.uniform(-1, 1))
+        t = np.eye(4) if a == 0 else pose_from_xyz_yaw(rng.uniform(-8, 8), rng.uniform(-4, 4), 0.0, rng.uniform(-1, 1))
         to_ego.append(t)
         if a in no_lidar_agents:
             points.append(None)

@@ -1,6 +1,7 @@
 # PointPillars at the field's scale (REFERENCES.md section 4), OPV2V range; DAIR-V2X: override grid.pc_range
 # to [-100.8, -40, -3, 100.8, 40, 1] and head.anchor_size to [4.5, 2.0, 1.56].
 scale: full
+bn_momentum: 0.01
 grid:
   pc_range: [-140.8, -38.4, -3.0, 140.8, 38.4, 1.0]   # 704 x 192 pillars
   voxel_size: [0.4, 0.4, 4.0]

@@ -18,23 +18,23 @@ from torch import nn
 from bm2cp.models.parts import AgentFeatures, BEVBackbone
 
 
-def _bn(c: int) -> nn.BatchNorm2d:
-    return nn.BatchNorm2d(c, eps=1e-3, momentum=0.01)
+def _bn(c: int, momentum: float) -> nn.BatchNorm2d:
+    return nn.BatchNorm2d(c, eps=1e-3, momentum=momentum)
 
 
 class BasicBlock(nn.Module):
     """ResNet basic block: two 3x3 conv + BN, identity (or 1x1 strided projection) shortcut."""
 
-    def __init__(self, *, c_in: int, c_out: int, stride: int) -> None:
+    def __init__(self, *, c_in: int, c_out: int, stride: int, bn_momentum: float = 0.01) -> None:
         super().__init__()
         self.conv1 = nn.Conv2d(c_in, c_out, 3, stride=stride, padding=1, bias=False)
-        self.bn1 = _bn(c_out)
+        self.bn1 = _bn(c_out, bn_momentum)
         self.conv2 = nn.Conv2d(c_out, c_out, 3, padding=1, bias=False)
-        self.bn2 = _bn(c_out)
+        self.bn2 = _bn(c_out, bn_momentum)
         self.shortcut = (
             nn.Identity()
             if stride == 1 and c_in == c_out
-            else nn.Sequential(nn.Conv2d(c_in, c_out, 1, stride=stride, bias=False), _bn(c_out))
+            else nn.Sequential(nn.Conv2d(c_in, c_out, 1, stride=stride, bias=False), _bn(c_out, bn_momentum))
         )
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
@@ -53,6 +53,8 @@ class ResNetBEVBackbone(BEVBackbone):
             stage must land on the same resolution (cumulative stride / upsample stride equal for all).
         shrink_channels: width of the shrink header (None: no header, output = sum of upsample filters).
         shrink_kernel: kernel of the shrink header's convs (3 in the field's configuration).
+        bn_momentum: BatchNorm running-statistics momentum (the field's 0.01 suits long GPU schedules; short
+            CPU runs use PyTorch's 0.1 so that evaluation-mode statistics catch up within a few hundred steps).
     """
 
     def __init__(
@@ -66,6 +68,7 @@ class ResNetBEVBackbone(BEVBackbone):
         upsample_filters: Sequence[int] = (128, 128, 128),
         shrink_channels: int | None = 256,
         shrink_kernel: int = 3,
+        bn_momentum: float = 0.01,
     ) -> None:
         super().__init__()
         n = len(layers)
@@ -84,10 +87,11 @@ class ResNetBEVBackbone(BEVBackbone):
         self.deblocks = nn.ModuleList()
         c = in_channels
         for nb, s, f, u, uf in zip(layers, strides, filters, upsample_strides, upsample_filters):
-            blocks = [BasicBlock(c_in=c, c_out=f, stride=s)] + [BasicBlock(c_in=f, c_out=f, stride=1) for _ in range(nb - 1)]
+            blocks = [BasicBlock(c_in=c, c_out=f, stride=s, bn_momentum=bn_momentum)]
+            blocks += [BasicBlock(c_in=f, c_out=f, stride=1, bn_momentum=bn_momentum) for _ in range(nb - 1)]
             self.stages.append(nn.Sequential(*blocks))
             self.deblocks.append(
-                nn.Sequential(nn.ConvTranspose2d(f, uf, u, stride=u, bias=False), _bn(uf), nn.ReLU(inplace=True))
+                nn.Sequential(nn.ConvTranspose2d(f, uf, u, stride=u, bias=False), _bn(uf, bn_momentum), nn.ReLU(inplace=True))
             )
             c = f
         c_cat = sum(upsample_filters)

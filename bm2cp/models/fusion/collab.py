@@ -51,11 +51,11 @@ class ConcatFusion(CollabFusion):
     are max-pooled first (zeros where none holds data); the conv learns how to weigh ego against them.
     """
 
-    def __init__(self, *, channels: int) -> None:
+    def __init__(self, *, channels: int, bn_momentum: float = 0.01) -> None:
         super().__init__()
         self.out_channels = channels
         self.mix = nn.Sequential(
-            nn.Conv2d(2 * channels, channels, 1, bias=False), nn.BatchNorm2d(channels, eps=1e-3, momentum=0.01),
+            nn.Conv2d(2 * channels, channels, 1, bias=False), nn.BatchNorm2d(channels, eps=1e-3, momentum=bn_momentum),
             nn.ReLU(inplace=True),
         )
 

@@ -24,11 +24,11 @@ PILLAR_INPUT_FEATURES = 10
 class PillarFeatureNet(nn.Module):
     """(V, P, 4) grouped points -> (V, C) pillar features."""
 
-    def __init__(self, *, grid: BEVGridSpec, out_channels: int = 64) -> None:
+    def __init__(self, *, grid: BEVGridSpec, out_channels: int = 64, bn_momentum: float = 0.01) -> None:
         super().__init__()
         self.grid = grid
         self.linear = nn.Linear(PILLAR_INPUT_FEATURES, out_channels, bias=False)
-        self.norm = nn.BatchNorm1d(out_channels, eps=1e-3, momentum=0.01)
+        self.norm = nn.BatchNorm1d(out_channels, eps=1e-3, momentum=bn_momentum)
         self.out_channels = out_channels
 
     def forward(self, voxels: Voxels) -> torch.Tensor:
@@ -62,6 +62,7 @@ class PillarEncoder(LidarEncoder):
         max_points: points per pillar (32).
         max_pillars_train, max_pillars_test: pillars per agent (32000 / 70000).
         sample_train: point / pillar selection in training (``"random"`` or ``"first"``); test uses ``"first"``.
+        bn_momentum: BatchNorm momentum of the pillar feature net.
     """
 
     def __init__(
@@ -73,6 +74,7 @@ class PillarEncoder(LidarEncoder):
         max_pillars_train: int = 32000,
         max_pillars_test: int = 70000,
         sample_train: Literal["first", "random"] = "first",
+        bn_momentum: float = 0.01,
     ) -> None:
         super().__init__()
         if grid.nz != 1:
@@ -83,7 +85,7 @@ class PillarEncoder(LidarEncoder):
         self.max_pillars_train = max_pillars_train
         self.max_pillars_test = max_pillars_test
         self.sample_train = sample_train
-        self.pfn = PillarFeatureNet(grid=grid, out_channels=out_channels)
+        self.pfn = PillarFeatureNet(grid=grid, out_channels=out_channels, bn_momentum=bn_momentum)
 
     def forward(self, points: Sequence[torch.Tensor | None]) -> AgentFeatures:
         device = self.pfn.linear.weight.device

@@ -1,0 +1,161 @@
+"""Every fusion strategy of the zoo: forward, backward, postprocess, messages and their sizes."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+from bm2cp.models.comm.where2comm import Where2commCommunication
+from bm2cp.models.comm.exchange import transform_points_torch
+from bm2cp.models.fusion.attention import AttentionFusion, CellAttention
+from bm2cp.models.fusion.collab import ConcatFusion, MaxFusion
+from bm2cp.models.parts import AgentFeatures, BEVGridSpec
+from bm2cp.models.zoo import available_models, build_model
+
+from conftest import TINY, make_batch, make_sample
+
+METHODS = ["no_fusion", "late", "early", "fcooper", "concat", "attention", "where2comm"]
+KIND = {"late": "boxes", "early": "points"}
+
+
+@pytest.mark.parametrize("name", METHODS)
+def test_forward_backward_postprocess(name, tiny_batch):
+    torch.manual_seed(0)
+    model = build_model(name, {"scale": "lite", **TINY})
+    model.train()
+    out = model(tiny_batch)
+    loss = model.loss(out, tiny_batch)
+    assert torch.isfinite(loss.total) and loss.total > 0
+    loss.total.backward()
+    grads = [p.grad for p in model.parameters() if p.grad is not None]
+    assert grads and all(torch.isfinite(g).all() for g in grads)
+    assert model.head.cls.weight.grad.abs().sum() > 0 and model.lidar_encoder.pfn.linear.weight.grad.abs().sum() > 0
+
+    model.eval()
+    with torch.no_grad():
+        out = model(tiny_batch)
+        dets = model.postprocess(out, tiny_batch)
+    assert len(dets) == 2
+    for d in dets:
+        assert d.boxes.shape == (len(d), 7) and d.scores.shape == (len(d),) and len(d) <= 100
+        assert (d.scores[:-1] >= d.scores[1:]).all() if len(d) > 1 else True
+    # Messages: sample 0 has 2 collaborators (one with an empty cloud), sample 1 none.
+    assert len(out.messages) == 2 and out.messages[1] == []
+    if name == "no_fusion":
+        assert out.messages[0] == []
+    else:
+        assert [m.sender for m in out.messages[0]] == [1, 2]
+        assert all(m.kind == KIND.get(name, "bev") and m.receiver == 0 for m in out.messages[0])
+
+
+def test_registry_lists_every_method():
+    assert set(METHODS) <= set(available_models())
+
+
+def test_message_sizes_match_selection(tiny_batch):
+    torch.manual_seed(0)
+    model = build_model("where2comm", TINY).eval()
+    with torch.no_grad():
+        out = model(tiny_batch)
+    c = model.backbone.out_channels
+    for j, m in zip((1, 2), out.messages[0]):
+        k = int(out.comm_mask[j].sum())
+        assert m.indices.shape == (k,) and m.values.shape == (k, c)
+        assert m.num_elements == k * (c + 1) and m.num_bytes == k * c * 4 + k * 8
+        assert torch.equal(m.sent_mask(), out.comm_mask[j])
+    assert (out.comm_mask[[0, 3]] == 1).all()  # egos fuse all their own cells
+
+    dense = build_model("attention", TINY).eval()
+    with torch.no_grad():
+        out = dense(tiny_batch)
+    ny, nx = dense.head.grid.shape
+    assert [m.num_elements for m in out.messages[0]] == [c * ny * nx] * 2
+
+
+def test_early_sends_points_inside_ego_range(tiny_batch):
+    model = build_model("early", TINY).eval()
+    with torch.no_grad():
+        out = model(tiny_batch)
+    m = out.messages[0][0]
+    ego_xyz = transform_points_torch(m.values, m.transform)[:, :3]
+    lo, hi = torch.tensor(model.lidar_encoder.grid.pc_range[:3]), torch.tensor(model.lidar_encoder.grid.pc_range[3:])
+    assert ((ego_xyz >= lo) & (ego_xyz < hi)).all()
+    assert 0 < m.values.shape[0] <= tiny_batch.points[1].shape[0] and m.num_elements == m.values.numel()
+    assert out.messages[0][1].num_elements == 0  # the agent with an empty cloud sends nothing
+
+
+def test_no_fusion_ignores_collaborators(tiny_batch):
+    torch.manual_seed(0)
+    model = build_model("no_fusion", TINY).eval()
+    rng = np.random.default_rng(0)
+    alone = make_batch([make_sample(rng, num_agents=3, num_boxes=3, empty_agents=(2,))])
+    alone.points[1] = torch.randn(500, 4) * 10  # different collaborator data
+    ego_only = make_batch([([alone.points[0]], alone.to_ego[:1], alone.gt_boxes[0])])
+    with torch.no_grad():
+        a, b = model(alone).head.cls_logits, model(ego_only).head.cls_logits
+    assert torch.allclose(a, b)
+
+
+def test_collaborator_without_lidar_sends_nothing():
+    rng = np.random.default_rng(3)
+    batch = make_batch([make_sample(rng, num_agents=3, num_boxes=2, no_lidar_agents=(1,))])
+    for name in ("fcooper", "where2comm", "early"):
+        model = build_model(name, TINY).eval()
+        with torch.no_grad():
+            out = model(batch)
+            model.postprocess(out, batch)
+        assert [m.sender for m in out.messages[0]] == [2]
+
+
+def test_max_fusion_and_masks():
+    f = torch.tensor([1.0, 5.0, 3.0, 7.0]).view(4, 1, 1, 1).expand(4, 2, 2, 3).clone()
+    mask = torch.ones(4, 1, 2, 3)
+    mask[2, :, 0, 0] = 0  # agent 2 holds no data at one cell
+    fused = MaxFusion(channels=2)(f, mask, torch.tensor([3, 1]))
+    assert fused.shape == (2, 2, 2, 3)
+    assert (fused[0] == 5).all() and (fused[1] == 7).all()
+    f[2] = 9.0
+    fused = MaxFusion(channels=2)(f, mask, torch.tensor([3, 1]))
+    assert fused[0, 0, 0, 0] == 5 and fused[0, 0, 1, 1] == 9
+    assert ConcatFusion(channels=2)(f, mask, torch.tensor([3, 1])).shape == (2, 2, 2, 3)
+
+
+def test_attention_ignores_masked_agents_and_has_heads():
+    torch.manual_seed(0)
+    att = AttentionFusion(channels=8, heads=4)
+    f = torch.randn(3, 8, 4, 5)
+    mask = torch.ones(3, 1, 4, 5)
+    mask[2] = 0
+    base = att(f, mask, torch.tensor([3]))
+    f2 = f.clone()
+    f2[2] = torch.randn(8, 4, 5) * 100  # a masked collaborator must not matter
+    assert torch.allclose(att(f2, mask, torch.tensor([3])), base, atol=1e-5)
+    two = att(f[:2], mask[:2], torch.tensor([2]))
+    assert torch.allclose(two, base, atol=1e-5)
+    # Reference: one cell by hand with explicit per-head softmax.
+    ca: CellAttention = att.attention
+    x = f[:2, :, 1, 2]  # (A, C)
+    lin = lambda conv, v: conv.weight[:, :, 0, 0] @ v + conv.bias
+    q, k, v = lin(ca.q, x[0]).view(4, 2), torch.stack([lin(ca.k, a) for a in x]).view(2, 4, 2), torch.stack([lin(ca.v, a) for a in x]).view(2, 4, 2)
+    w = torch.softmax((q[None] * k).sum(-1) / np.sqrt(2), dim=0)  # (A, heads)
+    ref = x[0] + lin(ca.out, (w[..., None] * v).sum(0).reshape(8))
+    assert torch.allclose(two[0, :, 1, 2], ref, atol=1e-5)
+
+
+def test_where2comm_selection_rules():
+    comm = Where2commCommunication(threshold=0.5, smooth_kernel=0).eval()
+    grid = BEVGridSpec(pc_range=(-2, -2, -3, 2, 2, 1), voxel_size=(1, 1, 4))
+    conf = torch.zeros(3, 1, 4, 4)
+    conf[1, 0, 1, 2] = 0.9
+    conf[2, 0, 3, 3] = 0.7
+    feats = AgentFeatures(bev=torch.randn(3, 5, 4, 4), grid=grid, valid=torch.tensor([True, True, False]),
+                          occupancy=torch.ones(3, 1, 4, 4))
+    out = comm(feats, record_len=torch.tensor([3]), to_ego=torch.eye(4).expand(3, 4, 4), confidence=conf)
+    assert (out.mask[0] == 1).all() and out.mask[1].sum() == 1 and out.mask[2].sum() == 0
+    (m,) = out.messages[0]
+    assert m.sender == 1 and m.indices.tolist() == [1 * 4 + 2]
+    assert torch.equal(m.values[0], feats.bev[1, :, 1, 2])
+    comm.train()
+    out = comm(feats, record_len=torch.tensor([3]), to_ego=torch.eye(4).expand(3, 4, 4), confidence=conf)
+    assert out.mask[1, 0, 1, 2] == 1 or out.mask[1].sum() == 0  # top-K keeps the most confident cell first
