@@ -112,7 +112,7 @@ def render_cameras(*, scene: FrameScene, world: StaticWorld, rays: CameraRays, c
     d = dirs_a[hit]
     facing = np.einsum("ij,ij->i", n, d)
     n *= np.where(facing > 0, -1.0, 1.0).astype(np.float32)[:, None]
-    p = hits.points[hit]
+    p = hits.points_at(hit)
     surf = surface_at(world, scene.material[face], scene.color[face], p, n)
     sun32 = sun.astype(np.float32)
     lambert = np.clip(dot3(n, sun), 0, None).astype(np.float32)
@@ -138,7 +138,8 @@ def render_cameras(*, scene: FrameScene, world: StaticWorld, rays: CameraRays, c
     c += (np.array([0.75, 0.8, 0.88], np.float32) - c) * haze[:, None]
     color[hit] = c
     img = np.sqrt(np.clip(color, 0, 1) ** 0.909) * 255.0  # gamma 2.2
-    img += rng.normal(0.0, cfg.pixel_noise, img.shape).astype(np.float32)
+    if cfg.pixel_noise > 0:
+        img += cfg.pixel_noise * rng.standard_normal(img.shape, dtype=np.float32)
     img = np.clip(img, 0, 255).astype(np.uint8)
     depth = np.zeros(len(dirs_a), np.float32)
     zd = (hits.t[hit] * z_a[hit]).astype(np.float32)

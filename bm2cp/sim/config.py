@@ -132,7 +132,10 @@ class AgentsConfig:
 
 @dataclass
 class RenderConfig:
-    """Camera shading: sun (direction drawn per scenario), ambient light, shadows, haze, sensor noise."""
+    """Camera shading: sun (direction drawn per scenario), ambient light, shadows, haze, sensor noise.
+
+    ``pixel_noise`` (std of Gaussian noise in 8-bit units) is off by default: it doubles the PNG size.
+    """
 
     sun_elevation_min: float = 25.0
     sun_elevation_max: float = 65.0
@@ -140,7 +143,7 @@ class RenderConfig:
     ambient: float = 0.38
     shadows: bool = True
     haze_distance: float = 700.0
-    pixel_noise: float = 2.0
+    pixel_noise: float = 0.0
 
 
 @dataclass

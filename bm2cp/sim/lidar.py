@@ -52,7 +52,7 @@ def scan(*, scene: FrameScene, world: StaticWorld, cfg: LidarConfig, lidar_pose:
     keep = hits.hit & (hits.t >= cfg.min_range) & (hits.t <= cfg.max_range)
     idx = np.flatnonzero(keep)
     face = hits.face[idx]
-    surf = surface_at(world, scene.material[face], scene.color[face], hits.points[idx], scene.normals[face])
+    surf = surface_at(world, scene.material[face], scene.color[face], hits.points_at(idx), scene.normals[face])
     cos_inc = np.abs(np.einsum("ij,ij->i", scene.normals[face], dirs[idx]))
     rng_m = hits.t[idx]
     intensity = np.clip(surf.reflectivity * cos_inc * np.exp(-cfg.atmosphere_attenuation_rate * rng_m), 0.0, 1.0)

@@ -31,18 +31,22 @@ class Surface:
 
 
 def _hash(ix: np.ndarray, iy: np.ndarray) -> np.ndarray:
+    """Per-cell pseudo-random value in [0, 1) (window tints; called on few points)."""
     return np.modf(np.abs(np.sin(ix * 12.9898 + iy * 78.233) * 43758.5453))[0]
 
 
-def value_noise(x: np.ndarray, y: np.ndarray, cell: float) -> np.ndarray:
-    """Smooth noise in [0, 1) with feature size ``cell`` metres (bilinear over hashed lattice values)."""
+def value_noise(texture: np.ndarray, x: np.ndarray, y: np.ndarray, cell: float) -> np.ndarray:
+    """Smooth noise in [0, 1) with feature size ``cell`` metres: bilinear lookup in a tiling random texture."""
+    size = texture.shape[0]
     gx, gy = x / cell, y / cell
-    ix, iy = np.floor(gx), np.floor(gy)
-    fx, fy = gx - ix, gy - iy
-    fx, fy = fx * fx * (3 - 2 * fx), fy * fy * (3 - 2 * fy)
-    a, b = _hash(ix, iy), _hash(ix + 1, iy)
-    c, d = _hash(ix, iy + 1), _hash(ix + 1, iy + 1)
-    return (a * (1 - fx) + b * fx) * (1 - fy) + (c * (1 - fx) + d * fx) * fy
+    fx0, fy0 = np.floor(gx), np.floor(gy)
+    fx, fy = (gx - fx0).astype(np.float32), (gy - fy0).astype(np.float32)
+    ix = fx0.astype(np.int64) % size
+    iy = fy0.astype(np.int64) % size
+    ix1, iy1 = (ix + 1) % size, (iy + 1) % size
+    a, b = texture[iy, ix], texture[iy, ix1]
+    c, d = texture[iy1, ix], texture[iy1, ix1]
+    return (a + (b - a) * fx) * (1 - fy) + (c + (d - c) * fx) * fy
 
 
 def surface_at(world: StaticWorld, material: np.ndarray, color: np.ndarray, points: np.ndarray,
@@ -55,7 +59,8 @@ def surface_at(world: StaticWorld, material: np.ndarray, color: np.ndarray, poin
 
     sel = np.flatnonzero(material == M.ASPHALT)
     if sel.size:
-        grain = 0.8 + 0.25 * value_noise(x[sel], y[sel], 2.5) + 0.12 * value_noise(x[sel], y[sel], 0.3)
+        tex = world.noise_texture
+        grain = 0.8 + 0.25 * value_noise(tex, x[sel], y[sel], 2.5) + 0.12 * value_noise(tex, x[sel], y[sel], 0.3)
         albedo[sel] *= grain[:, None]
         white, yellow = world.roads.markings(points[sel, :2])
         albedo[sel[white]] = (0.78, 0.78, 0.76)
@@ -64,14 +69,13 @@ def surface_at(world: StaticWorld, material: np.ndarray, color: np.ndarray, poin
 
     sel = np.flatnonzero((material == M.GROUND) & (normals[:, 2] > 0.5))
     if sel.size:
-        b = world.blocks
-        px, py = x[sel, None], y[sel, None]
-        inside = (px >= b[:, 0] - 0.01) & (px <= b[:, 2] + 0.01) & (py >= b[:, 1] - 0.01) & (py <= b[:, 3] + 0.01)
-        edge = np.minimum(np.minimum(px - b[:, 0], b[:, 2] - px), np.minimum(py - b[:, 1], b[:, 3] - py))
-        edge = np.where(inside, edge, np.inf).min(axis=1)
-        walk = edge < world.sidewalk_width
+        # Sidewalk = within sidewalk_width of the nearest carriageway edge (the grid's road lines).
+        roads = world.roads
+        u = np.abs(x[sel, None] - roads.xs[None]).min(axis=1)
+        v = np.abs(y[sel, None] - roads.ys[None]).min(axis=1)
+        walk = np.minimum(u, v) - roads.half_width < world.sidewalk_width
         seams = (np.mod(x[sel], 1.5) < 0.04) | (np.mod(y[sel], 1.5) < 0.04)
-        n = value_noise(x[sel], y[sel], 1.7)
+        n = value_noise(world.noise_texture, x[sel], y[sel], 1.7)
         concrete = np.array([0.56, 0.55, 0.52]) * (0.9 + 0.15 * n[:, None]) * np.where(seams, 0.75, 1.0)[:, None]
         lawn = np.array([0.16, 0.3, 0.1]) * (0.7 + 0.6 * n[:, None])
         albedo[sel] = np.where(walk[:, None], concrete, lawn)
@@ -94,5 +98,5 @@ def surface_at(world: StaticWorld, material: np.ndarray, color: np.ndarray, poin
 
     sel = np.flatnonzero(material == M.FOLIAGE)
     if sel.size:
-        albedo[sel] *= (0.7 + 0.6 * value_noise(x[sel] + z[sel], y[sel] - z[sel], 0.35))[:, None]
+        albedo[sel] *= (0.7 + 0.6 * value_noise(world.noise_texture, x[sel] + z[sel], y[sel] - z[sel], 0.35))[:, None]
     return Surface(albedo=np.clip(albedo, 0, 1), reflectivity=refl, gloss=gloss)

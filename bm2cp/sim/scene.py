@@ -28,16 +28,29 @@ class Hits:
     Attributes:
         face: (R,) int64 triangle index, -1 for a miss.
         t: (R,) float64 distance along the (unit) ray from its original origin, inf for a miss.
-        points: (R, 3) hit points (NaN for a miss).
+        origins, dirs: the rays, kept to compute hit points on demand (:meth:`points_at`).
     """
 
     face: np.ndarray
     t: np.ndarray
-    points: np.ndarray
+    origins: np.ndarray
+    dirs: np.ndarray
 
     @property
     def hit(self) -> np.ndarray:
         return self.face >= 0
+
+    def points_at(self, idx: np.ndarray) -> np.ndarray:
+        """(K, 3) float64 world hit points of the rays ``idx`` (which must be hits)."""
+        return self.origins[idx] + self.dirs[idx] * self.t[idx, None]
+
+    @property
+    def points(self) -> np.ndarray:
+        """(R, 3) hit points, NaN for misses."""
+        out = np.full((len(self.face), 3), np.nan)
+        idx = np.flatnonzero(self.hit)
+        out[idx] = self.points_at(idx)
+        return out
 
 
 @dataclass
@@ -78,18 +91,17 @@ class FrameScene:
         o = np.ascontiguousarray(origins - self._shift, dtype=np.float32)
         res = self._embree.run(o, np.ascontiguousarray(dirs, dtype=np.float32), output=1)
         face = res["primID"].astype(np.int64)
-        t = np.where(face >= 0, res["tfar"].astype(np.float64), np.inf)
+        t = res["tfar"].astype(np.float64)
+        t[face < 0] = np.inf
         return face, t
 
     def cast(self, origins: np.ndarray, dirs: np.ndarray, *, owner: np.ndarray | None = None,
              bodies: list[OwnBody] | None = None, drop_own: bool = False) -> Hits:
         """First hits of rays ``origins + t * dirs`` (dirs unit length).
 
-        ``owner`` (R,) indexes ``bodies`` per ray (-1: none). Rays hitting their owner's body are dropped
+        ``origins`` (R, 3) may be a broadcast view, ``dirs`` float32 or float64. ``owner`` (R,) indexes ``bodies`` per ray (-1: none). Rays hitting their owner's body are dropped
         (``drop_own``) or re-cast from the exit of the owner's bounding box.
         """
-        origins = np.asarray(origins, np.float64)
-        dirs = np.asarray(dirs, np.float64)
         face, t = self._first(origins, dirs)
         if owner is not None and bodies:
             own_ids = np.array([b.object_id for b in bodies], dtype=np.int64)
@@ -106,15 +118,12 @@ class FrameScene:
                     sel = owner[idx] == k
                     if sel.any():
                         t_exit[sel] = _box_exit(origins[idx[sel]], dirs[idx[sel]], body)
-                start = origins[idx] + dirs[idx] * (t_exit + 1e-3)[:, None]
+                start = origins[idx] + dirs[idx].astype(np.float64) * (t_exit + 1e-3)[:, None]
                 f2, t2 = self._first(start, dirs[idx])
                 bad = (f2 >= 0) & (self.object_id[np.maximum(f2, 0)] == own_ids[owner[idx]])
                 f2[bad], t2[bad] = -1, np.inf
                 face[idx], t[idx] = f2, t2 + t_exit + 1e-3
-        points = np.full(origins.shape, np.nan)
-        h = face >= 0
-        points[h] = origins[h] + dirs[h] * t[h, None]
-        return Hits(face=face, t=t, points=points)
+        return Hits(face=face, t=t, origins=origins, dirs=dirs)
 
     def occluded(self, origins: np.ndarray, dirs: np.ndarray) -> np.ndarray:
         """(R,) bool: does anything lie along each ray (shadow rays)."""

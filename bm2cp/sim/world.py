@@ -40,6 +40,7 @@ class StaticWorld:
         blocks: (B, 4) raised block rectangles (x0, y0, x1, y1), for the sidewalk / lawn texture.
         sidewalk_width: sidewalk band width inside each block edge.
         parked: parked vehicles (ids 0 .. P-1).
+        noise_texture: (256, 256) float32 tiling random texture for procedural surface grain.
     """
 
     roads: GridRoads
@@ -47,6 +48,7 @@ class StaticWorld:
     blocks: np.ndarray
     sidewalk_width: float
     parked: list[ParkedVehicle]
+    noise_texture: np.ndarray
 
 
 def _block_sides(rect, faces: str):
@@ -169,7 +171,9 @@ def build_world(*, cfg: WorldConfig, traffic: TrafficConfig, rng: np.random.Gene
             b.signal_pole((cx + sx * (hw + 0.6), cy + sy * (hw + 0.6)), float(np.arctan2(-sy, -sx)))
     parked = _park(roads, traffic, cfg, rng)
     blocks = np.array(inner + outer, dtype=np.float64)
-    return StaticWorld(roads=roads, mesh=M.merge(b.parts), blocks=blocks, sidewalk_width=sw, parked=parked)
+    texture = rng.random((256, 256), dtype=np.float32)
+    return StaticWorld(roads=roads, mesh=M.merge(b.parts), blocks=blocks, sidewalk_width=sw, parked=parked,
+                       noise_texture=texture)
 
 
 def _park(roads: GridRoads, traffic: TrafficConfig, cfg: WorldConfig, rng) -> list[ParkedVehicle]:
