@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Callable
 
 import torch
+import yaml
 from torch.nn.parallel import DistributedDataParallel
 from torch.utils.data import DataLoader
 from tqdm import tqdm
@@ -105,6 +106,21 @@ class _RunLog:
             self.text.close()
 
 
+def _flatten(data, prefix: str = "") -> dict[str, object]:
+    if isinstance(data, dict):
+        out: dict[str, object] = {}
+        for k, v in data.items():
+            out.update(_flatten(v, f"{prefix}{k}."))
+        return out
+    return {prefix[:-1]: data}
+
+
+def _changed_keys(old_yaml: str, new_yaml: str) -> list[str]:
+    """Dotted keys whose values differ between two dumped configs."""
+    old, new = _flatten(yaml.safe_load(old_yaml) or {}), _flatten(yaml.safe_load(new_yaml) or {})
+    return sorted(k for k in set(old) | set(new) if old.get(k) != new.get(k))
+
+
 def _loader(dataset, *, sampler, cfg: ExperimentConfig, collate, device: torch.device, seed: int) -> DataLoader:
     # An own generator: creating the iterator must not draw from the global RNG (that would shift the model's
     # random stream after a resume), and worker seeds become a function of (seed, epoch).
@@ -170,6 +186,11 @@ class _Trainer:
         self.log = _RunLog(run_dir=run_dir, enabled=info.is_main, tensorboard=cfg.run.tensorboard,
                            purge_step=self.state.step + 1 if resumed_from is not None else None)
         if info.is_main:
+            if resumed_from is not None and (run_dir / "config.yaml").is_file():
+                changed = _changed_keys((run_dir / "config.yaml").read_text(), self.config_yaml)
+                if changed:
+                    self.log.info(f"note: resuming with settings that differ from {run_dir / 'config.yaml'}: "
+                                  + ", ".join(changed[:12]) + (" ..." if len(changed) > 12 else ""))
             (run_dir / "config.yaml.tmp").write_text(self.config_yaml)
             os.replace(run_dir / "config.yaml.tmp", run_dir / "config.yaml")
             if resumed_from is not None:

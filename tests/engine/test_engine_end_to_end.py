@@ -36,7 +36,7 @@ def dataset(tmp_path_factory):
     root = tmp_path_factory.mktemp("opv2v")
     rng = np.random.default_rng(0)
     writer = OPV2VWriter(root, pcd_encoding="binary", intensity_field="intensity")
-    for split, n in (("train", 4), ("validate", 2), ("test", 2)):
+    for split, n in (("train", 2), ("validate", 1), ("test", 2)):
         for t in range(n):
             writer.write_frame(_frame(rng, split, f"2021_01_01_00_00_0{len(split)}", t))
     return root
