@@ -106,4 +106,4 @@ def test_depth_loss_is_cross_entropy_on_target_pixels_only():
     got.backward()
     assert float(logits.grad[0, 0, :, 0, 0].abs().sum()) == 0.0 and float(logits.grad[0, 0, :, 1, 2].abs().sum()) > 0
     none = depth_cross_entropy(logits, torch.full_like(target, -1))
-    assert float(none) == 0.0 and none.requires_grad
+    assert float(none.detach()) == 0.0 and none.requires_grad

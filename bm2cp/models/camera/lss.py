@@ -28,7 +28,7 @@ from bm2cp.data.sample import Batch
 from bm2cp.models.camera.depth_bins import BinMode, DepthBins
 from bm2cp.models.camera.frustum import frustum_points
 from bm2cp.models.camera.image_encoder import ImageEncoder
-from bm2cp.models.camera.splat import BEVGrid, splat_to_bev
+from bm2cp.models.camera.splat import BEVGrid, cell_index, scatter_cells
 from bm2cp.models.depth.cooperative import CooperativeDepth, DepthMode, ShareWith
 from bm2cp.models.parts import BEVGridSpec, CameraEncoder, CameraFeatures
 
@@ -114,7 +114,8 @@ class LiftSplatEncoder(CameraEncoder):
         h, w = self.encoder.feature_size(height, width)
         stride = self.encoder.stride
         sel = torch.nonzero(valid.reshape(-1), as_tuple=False).reshape(-1)  # valid cameras, flat (a * N_cam + n)
-        out = self.encoder(cams.images.reshape(a_tot * n_cam, 3, height, width).index_select(0, sel))
+        images = cams.images.reshape(a_tot * n_cam, 3, height, width)
+        out = self.encoder(images if sel.numel() == a_tot * n_cam else images.index_select(0, sel))
         logits, feats = out.depth_logits, out.features  # (M, D, h, w), (M, C, h, w)
 
         coop = self.depth(
@@ -165,24 +166,16 @@ class LiftSplatEncoder(CameraEncoder):
             h=h, w=w, stride=stride,
         ).reshape(-1, 3)  # (M * D * h * w, 3), geometry needs no gradient
         grid = self._bev
-        ix = torch.floor((pts[:, 0] - grid.x_min) / grid.vx)
-        iy = torch.floor((pts[:, 1] - grid.y_min) / grid.vy)
-        keep = (ix >= 0) & (ix < grid.nx) & (iy >= 0) & (iy < grid.ny)
-        keep &= (pts[:, 2] >= self.z_range[0]) & (pts[:, 2] < self.z_range[1])
-        kept = torch.nonzero(keep, as_tuple=False).reshape(-1)
+        cam_of_point = torch.div(torch.arange(pts.shape[0], device=pts.device), d * h * w, rounding_mode="floor")
+        flat = cell_index(points=pts, group=agent.index_select(0, cam_of_point), grid=grid, z_range=self.z_range)
+        kept = torch.nonzero(flat >= 0, as_tuple=False).reshape(-1)
         # Only kept frustum points are materialised as (P, C) features; pixel of point = (cam, row, col).
-        cam_of = torch.div(kept, d * h * w, rounding_mode="floor")
+        cam_of = cam_of_point.index_select(0, kept)
         pix_of = cam_of * (h * w) + kept % (h * w)
         p = prob.reshape(-1).index_select(0, kept)  # flat (cam, bin, row, col) order matches pts
         f = feats.permute(0, 2, 3, 1).reshape(m * h * w, c).index_select(0, pix_of)
-        group = agent.index_select(0, cam_of)
-        pts_k = pts.index_select(0, kept)
-        bev = splat_to_bev(
-            points=pts_k, features=f * p[:, None], group=group, num_groups=num_agents, grid=grid,
-            z_range=self.z_range,
-        )
-        mass = splat_to_bev(
-            points=pts_k, features=p.detach()[:, None], group=group, num_groups=num_agents, grid=grid,
-            z_range=self.z_range,
-        )
+        # The depth mass rides along as one extra channel (no gradient: it only decides occupancy).
+        both = torch.cat([f * p[:, None], p.detach()[:, None]], dim=1)
+        out = scatter_cells(flat=flat.index_select(0, kept), features=both, num_groups=num_agents, grid=grid)
+        bev, mass = out[:, :c], out[:, c:]
         return bev, mass

@@ -60,13 +60,24 @@ def splat_to_bev(
     Returns:
         (num_groups, C, ny, nx) summed features.
     """
+    flat = cell_index(points=points, group=group, grid=grid, z_range=z_range)
+    keep = flat >= 0
+    return scatter_cells(flat=flat[keep], features=features[keep], num_groups=num_groups, grid=grid)
+
+
+def cell_index(*, points: torch.Tensor, group: torch.Tensor, grid: BEVGrid, z_range: tuple[float, float]) -> torch.Tensor:
+    """(P,) flat cell index ``(group * ny + iy) * nx + ix`` of each point, -1 outside the grid or ``z_range``."""
     nx, ny = grid.nx, grid.ny
-    c = features.shape[1]
     ix = torch.floor((points[:, 0] - grid.x_min) / grid.vx).long()
     iy = torch.floor((points[:, 1] - grid.y_min) / grid.vy).long()
     keep = (ix >= 0) & (ix < nx) & (iy >= 0) & (iy < ny) & (points[:, 2] >= z_range[0]) & (points[:, 2] < z_range[1])
-    flat = (group * ny + iy) * nx + ix
+    return torch.where(keep, (group * ny + iy) * nx + ix, torch.full_like(ix, -1))
+
+
+def scatter_cells(*, flat: torch.Tensor, features: torch.Tensor, num_groups: int, grid: BEVGrid) -> torch.Tensor:
+    """Sum (P, C) features into their (P,) valid flat cells -> (num_groups, C, ny, nx)."""
+    nx, ny, c = grid.nx, grid.ny, features.shape[1]
     out = features.new_zeros(num_groups * ny * nx, c)
-    # index_add_ is the vectorised scatter-sum (deterministic on CPU); dropped points go nowhere.
-    out.index_add_(0, flat[keep], features[keep])
+    # index_add_ is the vectorised scatter-sum (the cumsum trick's result without sorting).
+    out.index_add_(0, flat, features)
     return out.view(num_groups, ny, nx, c).permute(0, 3, 1, 2).contiguous()
