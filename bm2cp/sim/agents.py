@@ -107,6 +107,12 @@ def choose_agents(*, cfg: SimConfig, world: StaticWorld, snap: VehicleSnapshot,
     x0, y0, x1, y1 = world.roads.extent
     inner = (xy[:, 0] > x0 + 25) & (xy[:, 0] < x1 - 25) & (xy[:, 1] > y0 + 25) & (xy[:, 1] < y1 - 25)
     want = int(rng.integers(a.min_cavs, a.max_cavs + 1))
+    n_rsu = 1 if (a.rsu_prob > 0 and rng.random() < a.rsu_prob) else 0
+    if n_rsu:  # a roadside unit is only useful to an ego approaching its intersection
+        nodes = world.roads.node_xy[world.roads.signalised]
+        near_node = np.linalg.norm(xy[:, None] - nodes[None], axis=-1).min(axis=1) < 35.0
+        if (inner & near_node).any():
+            inner = inner & near_node
     order = rng.permutation(np.flatnonzero(inner) if inner.any() else np.arange(cand.size))
     best: tuple[int, np.ndarray] | None = None
     for e in order[:60]:
@@ -123,7 +129,6 @@ def choose_agents(*, cfg: SimConfig, world: StaticWorld, snap: VehicleSnapshot,
     dair = cfg.format == "dair"
     specs = [AgentSpec(agent_id=(k if dair else int(snap.ids[i])), is_infrastructure=False, lidar=cfg.lidar,
                        cameras=list(cfg.cameras), vehicle_id=int(snap.ids[i])) for k, i in enumerate(chosen)]
-    n_rsu = 1 if (a.rsu_prob > 0 and rng.random() < a.rsu_prob) else 0
     used: set[int] = set()
     for k in range(n_rsu):
         spec = _rsu(world, xy[ego], k, cfg, rng, 1 if dair else -1 - k, used)

@@ -110,6 +110,16 @@ class ScenarioSimulator:
         agent_rng = np.random.default_rng(agent_ss)
         self.agents: list[AgentSpec] = choose_agents(cfg=cfg, world=self.world, snap=self.traffic.snapshot(),
                                                      rng=agent_rng)
+        # Readers take agent folders in name order (OpenCOOD's) and call the first the ego: give the chosen
+        # CAVs their ids in that order so the ego that was picked for its neighbours stays the ego.
+        chosen = [a.vehicle_id for a in self.agents if a.vehicle_id is not None]
+        mapping = dict(zip(chosen, sorted(chosen, key=str)))
+        self.traffic.renumber(mapping)
+        for a in self.agents:
+            if a.vehicle_id is not None:
+                a.vehicle_id = mapping[a.vehicle_id]
+                if cfg.format != "dair":
+                    a.agent_id = a.vehicle_id
         elev = np.radians(agent_rng.uniform(cfg.render.sun_elevation_min, cfg.render.sun_elevation_max))
         az = agent_rng.uniform(0, 2 * np.pi)
         self.sun = np.array([np.cos(elev) * np.cos(az), np.cos(elev) * np.sin(az), np.sin(elev)])

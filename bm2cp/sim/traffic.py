@@ -180,6 +180,19 @@ class Traffic:
                 self.next_lane[i] = self._choose(self.lane[i])
         self.time += dt
 
+    def renumber(self, mapping: dict[int, int]) -> None:
+        """Swap vehicle ids (a permutation ``old -> new`` of existing ids), before any frame is recorded."""
+        if sorted(mapping) != sorted(mapping.values()):
+            raise ValueError("renumber needs a permutation of existing ids")
+        for q in self.world.parked:
+            if q.vehicle_id in mapping:
+                q.vehicle_id = mapping[q.vehicle_id]
+                q.model.mesh = q.model.mesh.with_object_id(q.vehicle_id)
+        for k, vid in enumerate(self.ids.tolist()):
+            if vid in mapping:
+                self.ids[k] = mapping[vid]
+                self.models[k].mesh = self.models[k].mesh.with_object_id(mapping[vid])
+
     def snapshot(self) -> VehicleSnapshot:
         """Parked then moving vehicles at the current time."""
         parked = self.world.parked

@@ -76,20 +76,27 @@ def bev_image(frame: ScenarioFrame, *, half_range: float = 60.0, size: int = 100
 
 def project_boxes(image: np.ndarray, boxes_lidar: np.ndarray, cam_to_lidar: np.ndarray, intrinsic: np.ndarray,
                   color=(0, 255, 0)) -> np.ndarray:
-    """Draw wireframes of boxes (LiDAR frame) on a copy of ``image``; edges behind the camera are skipped."""
+    """Draw wireframes of boxes (LiDAR frame) on a copy of ``image``; edges are clipped to the camera front."""
     pil = Image.fromarray(np.ascontiguousarray(image))
     draw = ImageDraw.Draw(pil)
     if len(boxes_lidar):
         corners = boxes_to_corners(boxes_lidar).reshape(-1, 3)
         cam = transform_points(corners, np.linalg.inv(cam_to_lidar)).reshape(-1, 8, 3)
+        near = 0.5  # clip edges at 0.5 m in front of the camera so boxes beside the car stay sane
         for c in cam:
-            if (c[:, 2] < 0.5).all():
+            if (c[:, 2] < near).all():
                 continue
-            uv = (c @ np.asarray(intrinsic).T)
-            uv = uv[:, :2] / np.maximum(uv[:, 2:3], 1e-6)
             for a, b in _EDGES:
-                if c[a, 2] > 0.5 and c[b, 2] > 0.5:
-                    draw.line([tuple(uv[a]), tuple(uv[b])], fill=color, width=2)
+                p, q = c[a], c[b]
+                if p[2] < near and q[2] < near:
+                    continue
+                if p[2] < near or q[2] < near:
+                    s = (near - p[2]) / (q[2] - p[2])
+                    cut = p + (q - p) * s
+                    p, q = (cut, q) if p[2] < near else (p, cut)
+                uv = np.stack([p, q]) @ np.asarray(intrinsic, dtype=np.float64).T
+                uv = uv[:, :2] / uv[:, 2:3]
+                draw.line([tuple(uv[0]), tuple(uv[1])], fill=color, width=2)
     return np.asarray(pil)
 
 

@@ -7,6 +7,7 @@ from bm2cp.cli import main
 from bm2cp.data.check import check_dataset
 from bm2cp.data.datasets import open_dataset
 from bm2cp.sim.runner import RunPlan, run_plan
+from bm2cp.sim.scenario import ScenarioSimulator
 
 _TINY_CLI = ["world.blocks_x=2", "world.blocks_y=2", "world.block_size_min=45.0", "world.block_size_max=55.0",
              "traffic.warmup_steps=5", "lidar.channels=16", "lidar.azimuth_resolution=1.5",
@@ -42,6 +43,21 @@ def test_opv2v_run_checks_and_resumes(tmp_path, make_tiny_cfg):
         assert agent.points is not None and len(agent.points) > 500
         assert len(agent.cameras) == 2 and agent.cameras[0].depth is not None
         assert agent.boxes.shape[1] == 7 and len(agent.boxes) == len(agent.box_ids)
+    # What the reader gets back is what the simulator produced (poses, camera rig, GT boxes by id).
+    spec = next(sp for sp in plan.specs() if sp.split == split and sp.name == scenario)
+    sim_frame = next(ScenarioSimulator(cfg=cfg, spec=spec).frames()).frame
+    assert sim_frame.timestamp == t and list(sim_frame.agents) == list(frame.agents)
+    for aid, agent in frame.agents.items():
+        ref = sim_frame.agents[aid]
+        np.testing.assert_allclose(agent.lidar_pose, ref.lidar_pose, atol=1e-4)
+        for cam, ref_cam in zip(agent.cameras, ref.cameras):
+            np.testing.assert_allclose(cam.intrinsic, ref_cam.intrinsic, atol=1e-6)
+            np.testing.assert_allclose(cam.cam_to_lidar, ref_cam.cam_to_lidar, atol=1e-4)
+            np.testing.assert_allclose(cam.depth, ref_cam.depth, atol=1 / 256)
+        got = dict(zip(agent.box_ids.tolist(), agent.boxes))
+        for vid, box in zip(ref.box_ids.tolist(), ref.boxes):
+            np.testing.assert_allclose(got[vid][:6], box[:6], atol=1e-3)
+        np.testing.assert_allclose(agent.points[:, :3], ref.points[:, :3], atol=1e-3)
     # Shards partition the scenarios.
     names = [s.name for s in plan.specs()]
     parts = [s.name for i in range(2) for s in RunPlan(counts=plan.counts, frames=2, seed=1, shard=(i, 2)).specs()]
