@@ -9,6 +9,7 @@ REFERENCES.md sections 4-5). Ablations: ``modal.strategy`` biased / equal / none
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -97,10 +98,11 @@ class BM2CPConfig:
     bm2cp: BM2CPSections = field(default_factory=BM2CPSections)
 
 
-def _merge(base: dict, over: dict) -> dict:
+def merge_params(base: dict, over: dict) -> dict:
+    """``over`` merged into ``base`` recursively (mappings merge, other values replace)."""
     out = dict(base)
     for k, v in over.items():
-        out[k] = _merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+        out[k] = merge_params(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
     return out
 
 
@@ -111,13 +113,17 @@ def bm2cp_config(params: dict[str, Any] | None = None) -> BM2CPConfig:
     the BM2CP sections, the others to :class:`DetectorConfig`; unknown keys raise :class:`ConfigError`.
     """
     params = dict(params or {})
+    known = sorted({f.name for f in dataclasses.fields(DetectorConfig)} - {"comm"} | set(BM2CP_SECTIONS))
+    unknown = sorted(set(params) - set(known))
+    if unknown:
+        raise ConfigError(f"model.params: unknown key(s) {unknown} for bm2cp; known keys: {known}")
     scale = params.get("scale", "lite")
     if scale not in SCALES:
         raise ConfigError(f"model.params.scale: {scale!r} is not one of {list(SCALES)}")
     base = read_yaml_mapping(CONFIG_DIR / f"pointpillars_{scale}.yaml")
     base.pop("comm", None)
     path = CONFIG_DIR / f"bm2cp_{scale}.yaml"
-    data = _merge(_merge(base, read_yaml_mapping(path)), params)
+    data = merge_params(merge_params(base, read_yaml_mapping(path)), params)
     source = f"{path} + model.params"
     ours = {k: data.pop(k) for k in BM2CP_SECTIONS if k in data}
     return BM2CPConfig(

@@ -24,7 +24,7 @@ from __future__ import annotations
 from typing import Any
 
 from bm2cp.errors import ConfigError
-from bm2cp.models.bm2cp_config import BM2CPConfig, _merge, bm2cp_config
+from bm2cp.models.bm2cp_config import BM2CPConfig, merge_params, bm2cp_config
 from bm2cp.models.camera.depth_loss import DepthLoss
 from bm2cp.models.camera.lss import LiftSplatEncoder
 from bm2cp.models.comm.preference import PreferenceCommunication
@@ -97,7 +97,7 @@ def build_bm2cp(params: dict[str, Any]) -> CollaborativeDetector:
 
 def _variant(name: str, override: dict[str, Any], doc: str) -> None:
     def builder(params: dict[str, Any]) -> CollaborativeDetector:
-        return build_bm2cp_from_config(bm2cp_config(_merge(dict(params), override)))
+        return build_bm2cp_from_config(bm2cp_config(merge_params(dict(params), override)))
 
     builder.__name__ = builder.__qualname__ = f"build_{name}"
     builder.__doc__ = doc

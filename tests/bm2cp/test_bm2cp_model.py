@@ -104,3 +104,19 @@ def test_overfit_with_cameras_learning():
     assert last["total"] < 0.5 * first["total"], (first, last)
     moved = sum(float((p.detach() - q).abs().sum()) for p, q in zip(m.camera_encoder.parameters(), cam_before))
     assert moved > 0
+
+
+def test_config_presets_overrides_and_errors():
+    from bm2cp.errors import ConfigError
+    from bm2cp.models.bm2cp_config import bm2cp_config
+
+    lite, full = bm2cp_config({}), bm2cp_config({"scale": "full"})
+    assert lite.detector.pillars.channels == 32 and full.detector.pillars.channels == 64
+    assert full.detector.grid.voxel_size == [0.4, 0.4, 4.0] and full.bm2cp.camera.num_bins == 48
+    cfg = bm2cp_config({"camera": {"depth_mode": "ego", "num_bins": 98, "d_max": 100.0}, "collab": {"strategy": "max"}})
+    assert (cfg.bm2cp.camera.depth_mode, cfg.bm2cp.camera.num_bins, cfg.bm2cp.collab.strategy) == ("ego", 98, "max")
+    assert cfg.bm2cp.modal.strategy == "biased"  # untouched sections keep the preset
+    for bad in ({"cameraa": {}}, {"comm": {}}, {"camera": {"depth_mode": "bogus"}}, {"scale": "huge"},
+                {"camera": {"d_min": 60.0}}):
+        with pytest.raises(ConfigError):
+            bm2cp_config(bad)
