@@ -31,7 +31,7 @@ def test_forward_backward_with_every_missing_sensor_combination(model, ego, near
     model.zero_grad()
     out = model(batch)
     loss = model.loss(out, batch)
-    assert torch.isfinite(loss.total)
+    assert torch.isfinite(loss.total) and "depth" in loss.terms
     loss.total.backward()
     assert all(torch.isfinite(p.grad).all() for p in model.parameters() if p.grad is not None)
     assert _grad_norm(model.head) > 0

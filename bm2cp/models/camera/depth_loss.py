@@ -29,7 +29,11 @@ def depth_cross_entropy(logits: torch.Tensor, target: torch.Tensor) -> torch.Ten
 
 
 class DepthLoss(AuxiliaryLoss):
-    """``{"depth": weight * CE}`` from the model output's camera features (empty without camera features)."""
+    """``{"depth": weight * CE}`` from the model output's camera features.
+
+    A batch without any valid camera gives a constant 0 (the term stays in the logs); an output without BM2CP
+    camera features gives no term.
+    """
 
     def __init__(self, *, weight: float = 1.0) -> None:
         super().__init__()
@@ -37,6 +41,8 @@ class DepthLoss(AuxiliaryLoss):
 
     def forward(self, output: ModelOutput, batch: Batch) -> dict[str, torch.Tensor]:
         cam = output.camera
-        if not isinstance(cam, BM2CPCameraFeatures) or cam.depth_logits is None or cam.depth_target is None:
+        if not isinstance(cam, BM2CPCameraFeatures):
             return {}
+        if cam.depth_logits is None or cam.depth_target is None:
+            return {"depth": cam.bev.new_zeros(())}
         return {"depth": self.weight * depth_cross_entropy(cam.depth_logits, cam.depth_target)}
