@@ -84,7 +84,8 @@ def test_overfit_with_cameras_learning():
     """Ego camera only, collaborator LiDAR only: the ego's image branch is its only sensor and its depth comes
     entirely from the collaborator's LiDAR; detection and depth losses must fall on a fixed batch."""
     torch.manual_seed(0)
-    m = build_model("bm2cp", TINY).train()
+    small = dict(TINY, grid={"pc_range": [-25.6, -12.8, -3.0, 25.6, 12.8, 1.0]})  # 64 x 32 cells keeps it fast
+    m = build_model("bm2cp", small).train()
     batch = make_batch(record_len=(2,), lidar=[False, True], camera=[True, False], num_points=1500, seed=11,
                        height=32, width=64)
     opt = torch.optim.Adam(m.parameters(), lr=3e-3)
