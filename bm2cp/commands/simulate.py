@@ -79,9 +79,12 @@ def run(args: argparse.Namespace) -> int:
         overrides.append(f"format={args.format}")
     cfg = load_sim_config(args.preset, overrides)
     if cfg.format == "dair" and (cfg.agents.max_cavs != 1 or cfg.agents.rsu_prob < 1.0):
-        raise ConfigError(f"--format dair needs one vehicle and one roadside unit per frame "
-                          f"(agents.max_cavs=1 agents.min_cavs=1 agents.rsu_prob=1.0); preset {cfg.name!r} has "
-                          f"max_cavs={cfg.agents.max_cavs}, rsu_prob={cfg.agents.rsu_prob}")
+        raise ConfigError(f"--format dair needs one vehicle, one roadside unit and one camera each: use --preset "
+                          f"dair-lite or dair (preset {cfg.name!r} has max_cavs={cfg.agents.max_cavs}, "
+                          f"rsu_prob={cfg.agents.rsu_prob})")
+    if cfg.format == "dair" and (len(cfg.cameras) > 1 or len(cfg.rsu_cameras) > 1):
+        raise ConfigError(f"--format dair: DAIR-V2X-C has one camera per agent, preset {cfg.name!r} has "
+                          f"{len(cfg.cameras)} vehicle and {len(cfg.rsu_cameras)} roadside cameras")
     if args.frames < 1:
         raise ConfigError(f"--frames {args.frames}: need at least 1")
     if args.workers < 1:

@@ -45,7 +45,8 @@ def run(args: argparse.Namespace) -> int:
     stamps = scenarios[scenario]
     t = args.timestamp if args.timestamp is not None else stamps[0]
     if t not in stamps:
-        raise ConfigError(f"{args.dataset}: scenario {scenario!r} has no timestamp {t}; it has {stamps[0]}..{stamps[-1]}")
+        raise ConfigError(f"{args.dataset}: scenario {scenario!r} has no timestamp {t}; "
+                          f"it has {stamps[0]}..{stamps[-1]}")
     frame = reader.load(args.split, scenario, t)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

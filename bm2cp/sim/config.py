@@ -21,8 +21,9 @@ class LidarConfig:
     """A spinning LiDAR: uniform elevation channels (CARLA's model) times uniform azimuth steps.
 
     The LiDAR is mounted level (no pitch), so GT boxes stay upright in its frame; a roadside unit looks down
-    through a negative ``fov_down`` instead. Dropout follows CARLA: a general random drop plus a drop whose probability rises linearly from 0 at
-    ``dropoff_intensity_limit`` to ``dropoff_zero_intensity`` at intensity 0.
+    through a negative ``fov_down`` instead. Dropout follows CARLA: a general random drop plus a drop whose
+    probability rises linearly from 0 at ``dropoff_intensity_limit`` to ``dropoff_zero_intensity`` at
+    intensity 0.
     """
 
     channels: int = 32

@@ -75,7 +75,8 @@ def _protocol(cfg: SimConfig, spec: ScenarioSpec) -> dict:
             "index": spec.index, "frames": spec.frames, "frame_rate_hz": 10, "config": config_to_dict(cfg)}
 
 
-def _opv2v_job(args: tuple[SimConfig, ScenarioSpec, str]) -> tuple[str, int]:
+def _opv2v_job(args: tuple[SimConfig, ScenarioSpec, str], on_frame=None) -> tuple[str, int]:
+    """Simulate and write one OPV2V scenario; ``on_frame()`` is called after each frame (progress)."""
     from bm2cp.data.opv2v import OPV2VWriter
 
     cfg, spec, out = args
@@ -85,6 +86,8 @@ def _opv2v_job(args: tuple[SimConfig, ScenarioSpec, str]) -> tuple[str, int]:
     for sf in sim.frames():
         writer.write_frame(sf.frame)
         n += 1
+        if on_frame is not None:
+            on_frame()
     writer.write_protocol(spec.split, spec.name, _protocol(cfg, spec))
     _mark_done(Path(out), spec)
     return spec.name, n
@@ -114,11 +117,9 @@ def run_plan(*, cfg: SimConfig, plan: RunPlan, out: str | Path, workers: int = 1
     workers = max(1, min(workers, len(todo))) if todo else 1
     if cfg.format == "opv2v":
         jobs = [(cfg, s, str(out)) for s in todo]
-        if workers == 1:
-            results = map(_opv2v_job, jobs)
-            for _, n in results:
-                frames += n
-                bar.update(n)
+        if workers == 1:  # in-process: the bar moves frame by frame
+            for job in jobs:
+                frames += _opv2v_job(job, on_frame=lambda: bar.update(1))[1]
         else:
             with mp.get_context("spawn").Pool(workers) as pool:
                 for _, n in pool.imap_unordered(_opv2v_job, jobs):

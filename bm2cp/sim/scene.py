@@ -4,9 +4,11 @@ Ray casting uses Embree through embreex, the binding behind trimesh's ``RayMeshI
 is built per frame and each batch is one call returning the hit triangle and distance (``output=1``), or an
 occlusion query for shadow rays. Calling the binding directly (rather than through trimesh's wrapper, which
 re-normalises and copies every batch) saves about a fifth of the cast time. Vertices are shifted to the scene
-centre before the float32 conversion, which keeps about 0.1 mm precision over a 1 km world. A sensor never sees its own carrier: rays whose first hit belongs to the ray's own object
-are either dropped (LiDAR, as OPV2V removes ego-body points) or re-cast from where they leave the carrier's
-bounding box (cameras look past their own car).
+centre before the float32 conversion, which keeps about 0.1 mm precision over a 1 km world.
+
+A sensor never sees its own carrier: rays whose first hit belongs to the ray's own object are either dropped
+(LiDAR, as OPV2V removes ego-body points) or re-cast from where they leave the carrier's bounding box (cameras
+look past their own car).
 """
 
 from __future__ import annotations
@@ -99,8 +101,9 @@ class FrameScene:
              bodies: list[OwnBody] | None = None, drop_own: bool = False) -> Hits:
         """First hits of rays ``origins + t * dirs`` (dirs unit length).
 
-        ``origins`` (R, 3) may be a broadcast view, ``dirs`` float32 or float64. ``owner`` (R,) indexes ``bodies`` per ray (-1: none). Rays hitting their owner's body are dropped
-        (``drop_own``) or re-cast from the exit of the owner's bounding box.
+        ``origins`` (R, 3) may be a broadcast view, ``dirs`` float32 or float64. ``owner`` (R,) indexes
+        ``bodies`` per ray (-1: none). Rays hitting their owner's body are dropped (``drop_own``) or re-cast
+        from the exit of the owner's bounding box.
         """
         face, t = self._first(origins, dirs)
         if owner is not None and bodies:

@@ -43,8 +43,8 @@ class SimStats:
         lines = ["distance bin [m]   vehicles  mean ego points (all)  mean ego points (hit ones)"]
         for k in range(len(self.bins) - 1):
             n, h = self.vehicles[k], self.hit_vehicles[k]
-            lines.append(f"{self.bins[k]:5.0f}-{self.bins[k + 1]:<5.0f}      {n:8d}  {self.points_sum[k] / max(n, 1):21.1f}"
-                         f"  {self.points_sum[k] / max(h, 1):26.1f}")
+            lines.append(f"{self.bins[k]:5.0f}-{self.bins[k + 1]:<5.0f}      {n:8d}  "
+                         f"{self.points_sum[k] / max(n, 1):21.1f}  {self.points_sum[k] / max(h, 1):26.1f}")
         lines.append(f"frames: {self.frames}; vehicles in the evaluation range {list(LITE_RANGE)}: {self.in_range}")
         lines.append(f"  seen (>= 1 LiDAR point) by the ego alone: {self.seen_ego / max(self.in_range, 1):.3f}; "
                      f"by some agent: {self.seen_any / max(self.in_range, 1):.3f}")

@@ -90,7 +90,7 @@ def test_bad_arguments_are_clear_errors(tmp_path, capsys):
     assert main(["simulate", "--out", str(tmp_path), "--preset", "nope"]) == 2
     assert "unknown simulator preset" in capsys.readouterr().err
     assert main(["simulate", "--out", str(tmp_path), "--format", "dair"]) == 2
-    assert "one vehicle and one roadside unit" in capsys.readouterr().err
+    assert "one vehicle, one roadside unit" in capsys.readouterr().err
     assert main(["simulate", "--out", str(tmp_path), "lidar.nope=1"]) == 2
     assert "nope" in capsys.readouterr().err
 

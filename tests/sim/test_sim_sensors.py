@@ -95,3 +95,24 @@ def test_box_centre_projects_inside_its_silhouette(tiny_frames):
                     assert at == vid or cam.depth[int(v[k]), int(u[k])] < centres[k, 2]
                     checked += int(at == vid)
     assert checked >= 3
+
+
+def test_intensity_follows_material_and_incidence(tiny_frames):
+    from bm2cp.sim import meshes as M
+
+    sim, frames = tiny_frames
+    pts, face, rng = [], [], []
+    for sf in frames:
+        for a_idx, agent in enumerate(sf.frame.agents.values()):
+            pts.append(transform_points(agent.points.astype(np.float64), agent.lidar_pose))
+            face.append(sf.truth.scans_face[a_idx])
+            rng.append(np.linalg.norm(agent.points[:, :2], axis=1))
+    scene = frames[0].truth.scene  # static faces come first and are the same in every frame
+    pts, face, rng = np.concatenate(pts), np.concatenate(face), np.concatenate(rng)
+    road = scene.material[face] == M.ASPHALT
+    white, yellow = sim.world.roads.markings(pts[road, :2])
+    paint, plain = pts[road][white | yellow, 3], pts[road][~(white | yellow), 3]
+    assert len(paint) > 20 and paint.mean() > 2.5 * plain.mean()
+    # Road returns get weaker with range (more grazing incidence, attenuation); the roof hides the first ~5 m.
+    plain_r = rng[road][~(white | yellow)]
+    assert plain[plain_r < 15].mean() > 1.5 * plain[(plain_r > 25) & (plain_r < 45)].mean()
