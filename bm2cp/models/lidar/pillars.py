@@ -36,21 +36,20 @@ class PillarFeatureNet(nn.Module):
         v, p, _ = f.shape
         if v == 0:
             return f.new_zeros((0, self.out_channels))
-        n = voxels.num_points.clamp(min=1).to(f.dtype)
+        # Work on the real points only (flattened), never on the (V, P, C) padded tensor.
         real = torch.arange(p, device=f.device)[None, :] < voxels.num_points[:, None]  # (V, P)
-        xyz = f[..., :3]
-        mean = xyz.sum(dim=1) / n[:, None]  # padded points are zeros, so the sum is over real points
+        vid = torch.nonzero(real)[:, 0]
+        pts = f[real]  # (K, F)
+        n = voxels.num_points.to(f.dtype)
+        mean = pts.new_zeros((v, 3)).index_add_(0, vid, pts[:, :3]) / n[:, None]
         lo = torch.tensor(self.grid.pc_range[:3], device=f.device, dtype=f.dtype)
         vs = torch.tensor(self.grid.voxel_size, device=f.device, dtype=f.dtype)
-        ixyz = voxels.coords[:, [3, 2, 1]].to(f.dtype)  # (ix, iy, iz)
-        centre = lo + (ixyz + 0.5) * vs
-        aug = torch.cat([f[..., :4], xyz - mean[:, None], xyz - centre[:, None]], dim=-1)
-        x = self.norm(self.linear(aug[real]))  # (N_real, C): BN over real points only
-        x = torch.relu(x)
-        out = x.new_zeros((v, p, self.out_channels))
-        out[real] = x
-        # ReLU output is >= 0 and every pillar has a real point, so zero padding never wins the max.
-        return out.amax(dim=1)
+        centre = lo + (voxels.coords[:, [3, 2, 1]].to(f.dtype) + 0.5) * vs  # (ix, iy, iz) -> metres
+        aug = torch.cat([pts[:, :4], pts[:, :3] - mean[vid], pts[:, :3] - centre[vid]], dim=-1)
+        x = torch.relu(self.norm(self.linear(aug)))  # (K, C): BN over real points only
+        # ReLU output is >= 0 and every pillar has a real point, so a zero start never wins the max.
+        index = vid[:, None].expand(-1, self.out_channels)
+        return x.new_zeros((v, self.out_channels)).scatter_reduce(0, index, x, reduce="amax", include_self=True)
 
 
 class PillarEncoder(LidarEncoder):
