@@ -49,6 +49,7 @@ def frustum_points(
     ones = torch.ones_like(uv[..., :1])
     pix = torch.cat([uv, ones], dim=-1)  # (h, w, 3) homogeneous pixel
     rays = torch.einsum("mij,hwj->mhwi", torch.linalg.inv(intrinsics), pix)  # (M, h, w, 3) with z = 1
-    cam = rays[:, None] * depths.to(dtype)[None, :, None, None, None]  # (M, D, h, w, 3), z = depth
-    rot, trans = cam_to_lidar[:, :3, :3], cam_to_lidar[:, :3, 3]
-    return torch.einsum("mij,mdhwj->mdhwi", rot, cam) + trans[:, None, None, None, :]
+    # R (d ray) + t = d (R ray) + t: rotate the h x w rays once, then scale by every bin depth.
+    rays = torch.einsum("mij,mhwj->mhwi", cam_to_lidar[:, :3, :3].to(dtype), rays)
+    trans = cam_to_lidar[:, None, None, None, :3, 3].to(dtype)
+    return rays[:, None] * depths.to(dtype)[None, :, None, None, None] + trans

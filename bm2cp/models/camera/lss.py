@@ -173,9 +173,11 @@ class LiftSplatEncoder(CameraEncoder):
         cam_of = cam_of_point.index_select(0, kept)
         pix_of = cam_of * (h * w) + kept % (h * w)
         p = prob.reshape(-1).index_select(0, kept)  # flat (cam, bin, row, col) order matches pts
-        f = feats.permute(0, 2, 3, 1).reshape(m * h * w, c).index_select(0, pix_of)
-        # The depth mass rides along as one extra channel (no gradient: it only decides occupancy).
-        both = torch.cat([f * p[:, None], p.detach()[:, None]], dim=1)
-        out = scatter_cells(flat=flat.index_select(0, kept), features=both, num_groups=num_agents, grid=grid)
+        # A constant-1 channel appended per pixel carries the depth mass through the same scatter (it only
+        # decides occupancy, so its gradient is never used).
+        pix_feats = feats.permute(0, 2, 3, 1).reshape(m * h * w, c)
+        pix_feats = torch.cat([pix_feats, pix_feats.new_ones(m * h * w, 1)], dim=1)
+        weighted = pix_feats.index_select(0, pix_of) * p[:, None]
+        out = scatter_cells(flat=flat.index_select(0, kept), features=weighted, num_groups=num_agents, grid=grid)
         bev, mass = out[:, :c], out[:, c:]
         return bev, mass

@@ -46,20 +46,21 @@ def project_min_depth(
     out = torch.full((m * h * w,), float("inf"), dtype=torch.float32, device=lidar_to_cam.device)
     if points.shape[0] == 0 or m == 0:
         return out.view(m, h, w)
-    xyz = points[:, :3].to(lidar_to_cam.dtype)
-    cam = torch.einsum("mij,nj->mni", lidar_to_cam[:, :3, :3], xyz) + lidar_to_cam[:, None, :3, 3]  # (M, N, 3)
-    z = cam[..., 2]
-    in_front = z > 1e-6
-    z_safe = torch.where(in_front, z, torch.ones_like(z))
-    pix = torch.einsum("mij,mnj->mni", intrinsics.to(cam.dtype), cam)
-    u = pix[..., 0] / z_safe
-    v = pix[..., 1] / z_safe
-    col = torch.floor(u + 0.5)
-    row = torch.floor(v + 0.5)
-    ok = in_front & (col >= 0) & (col < width) & (row >= 0) & (row < height)
+    n = points.shape[0]
+    # One (M, 3, 4) projection K @ E[:3]: rows give (u z, v z, z) since the last row of K is (0, 0, 1).
+    proj = intrinsics.to(lidar_to_cam.dtype) @ lidar_to_cam[:, :3, :]
+    xyz = points[:, :3].to(proj.dtype)
+    img = torch.einsum("mij,nj->mni", proj[:, :, :3], xyz) + proj[:, None, :, 3]  # (M, N, 3)
+    z = img[..., 2].reshape(-1)
+    front = torch.nonzero(z > 1e-6, as_tuple=False).reshape(-1)  # cull points behind each camera first
+    img = img.reshape(-1, 3).index_select(0, front)
+    z = z.index_select(0, front)
+    col = torch.floor(img[:, 0] / z + 0.5)
+    row = torch.floor(img[:, 1] / z + 0.5)
+    ok = (col >= 0) & (col < width) & (row >= 0) & (row < height)
+    cam_idx = torch.div(front, n, rounding_mode="floor")
     fi = (row.clamp(0, height - 1).long() // stride).clamp(max=h - 1)
     fj = (col.clamp(0, width - 1).long() // stride).clamp(max=w - 1)
-    cam_idx = torch.arange(m, device=points.device)[:, None].expand_as(fi)
     flat = (cam_idx * h + fi) * w + fj
     out.scatter_reduce_(0, flat[ok], z[ok].float(), reduce="amin", include_self=True)
     return out.view(m, h, w)
