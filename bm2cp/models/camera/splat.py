@@ -38,33 +38,6 @@ class BEVGrid:
         return cls(float(pc_range[0]), float(pc_range[1]), float(pc_range[3]), float(pc_range[4]), vx, vy)
 
 
-def splat_to_bev(
-    *,
-    points: torch.Tensor,
-    features: torch.Tensor,
-    group: torch.Tensor,
-    num_groups: int,
-    grid: BEVGrid,
-    z_range: tuple[float, float],
-) -> torch.Tensor:
-    """Sum point features per (group, BEV cell).
-
-    Args:
-        points: (P, 3) point coordinates in the group's frame.
-        features: (P, C) features (already weighted by depth probability).
-        group: (P,) int64 group (agent) index of each point, in ``[0, num_groups)``.
-        num_groups: number of output maps.
-        grid: the BEV grid; points outside it (or outside ``z_range``) are dropped.
-        z_range: (z_min, z_max) of the single Z cell.
-
-    Returns:
-        (num_groups, C, ny, nx) summed features.
-    """
-    flat = cell_index(points=points, group=group, grid=grid, z_range=z_range)
-    keep = flat >= 0
-    return scatter_cells(flat=flat[keep], features=features[keep], num_groups=num_groups, grid=grid)
-
-
 def cell_index(*, points: torch.Tensor, group: torch.Tensor, grid: BEVGrid, z_range: tuple[float, float]) -> torch.Tensor:
     """(P,) flat cell index ``(group * ny + iy) * nx + ix`` of each point, -1 outside the grid or ``z_range``."""
     nx, ny = grid.nx, grid.ny
