@@ -24,6 +24,7 @@ from bm2cp.sim.world import StaticWorld
 #: OpenCV camera axes (x right, y down, z forward) expressed in a mount frame (x forward, y left, z up).
 CV_TO_MOUNT = np.array([[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
 MAX_DEPTH = 255.0
+CHUNK = 1 << 17  # rays per cast-and-shade chunk
 
 
 def intrinsic_of(cfg: CameraConfig) -> np.ndarray:
@@ -97,24 +98,51 @@ def sky_color(dirs: np.ndarray, sun: np.ndarray) -> np.ndarray:
 
 def render_cameras(*, scene: FrameScene, world: StaticWorld, rays: CameraRays, cam_to_world: list[np.ndarray],
                    body: OwnBody | None, sun: np.ndarray, cfg: RenderConfig, rng: np.random.Generator) -> list[Render]:
-    """Render all cameras of one agent (one batched cast); ``cam_to_world`` are OpenCV camera -> world poses."""
+    """Render all cameras of one agent; ``cam_to_world`` are OpenCV camera -> world poses.
+
+    The rays of all cameras form one batch, cast and shaded in chunks of ``CHUNK`` rays: the gathers of the
+    shading are memory bound and run several times faster on cache-sized pieces.
+    """
     dirs_a = np.concatenate([rotate(d, pose[:3, :3]) for d, pose in zip(rays.dirs, cam_to_world)])
     origins_a = np.concatenate([np.broadcast_to(pose[:3, 3], d.shape) for d, pose in zip(rays.dirs, cam_to_world)])
     z_a = np.concatenate(rays.z)
-    owner = np.zeros(len(dirs_a), np.int64) if body is not None else None
-    hits = scene.cast(origins_a, dirs_a, owner=owner, bodies=[body] if body is not None else None, drop_own=False)
+    r = len(dirs_a)
+    color = np.empty((r, 3), np.float32)
+    depth = np.zeros(r, np.float32)
+    oid = np.full(r, -1, np.int64)
+    for s0 in range(0, r, CHUNK):
+        sl = slice(s0, min(s0 + CHUNK, r))
+        _render_chunk(scene, world, origins_a[sl], dirs_a[sl], z_a[sl], body, sun, cfg, color[sl], depth[sl],
+                      oid[sl])
+    img = np.sqrt(np.clip(color, 0, 1) ** 0.909) * 255.0  # gamma 2.2
+    if cfg.pixel_noise > 0:
+        img += cfg.pixel_noise * rng.standard_normal(img.shape, dtype=np.float32)
+    img = np.clip(img, 0, 255).astype(np.uint8)
+    out, start = [], 0
+    for h, w in rays.sizes:
+        sl = slice(start, start + h * w)
+        out.append(Render(image=img[sl].reshape(h, w, 3), depth=depth[sl].reshape(h, w),
+                          object_id=oid[sl].reshape(h, w)))
+        start += h * w
+    return out
+
+
+def _render_chunk(scene: FrameScene, world: StaticWorld, origins: np.ndarray, dirs: np.ndarray, z: np.ndarray,
+                  body: OwnBody | None, sun: np.ndarray, cfg: RenderConfig, color: np.ndarray, depth: np.ndarray,
+                  oid: np.ndarray) -> None:
+    """Cast and shade one chunk of camera rays, writing linear colour, depth and object ids in place."""
+    owner = np.zeros(len(dirs), np.int64) if body is not None else None
+    hits = scene.cast(origins, dirs, owner=owner, bodies=[body] if body is not None else None, drop_own=False)
     hit = np.flatnonzero(hits.hit)
     miss = np.flatnonzero(~hits.hit)
-    color = np.empty((len(dirs_a), 3), np.float32)
-    color[miss] = sky_color(dirs_a[miss], sun)
+    color[miss] = sky_color(dirs[miss], sun)
     face = hits.face[hit]
-    n = scene.normals[face].astype(np.float32)
-    d = dirs_a[hit]
+    n = scene.normals32[face]
+    d = dirs[hit]
     facing = np.einsum("ij,ij->i", n, d)
     n *= np.where(facing > 0, -1.0, 1.0).astype(np.float32)[:, None]
     p = hits.points_at(hit)
     surf = surface_at(world, scene.material[face], scene.color[face], p, n)
-    sun32 = sun.astype(np.float32)
     lambert = np.clip(dot3(n, sun), 0, None).astype(np.float32)
     if cfg.shadows:
         li = np.flatnonzero(lambert > 0)  # shadow rays only for camera hits facing the sun
@@ -123,7 +151,7 @@ def render_cameras(*, scene: FrameScene, world: StaticWorld, rays: CameraRays, c
             lambert[li[shadowed]] = 0.0
     ambient = (cfg.ambient * (0.55 + 0.45 * n[:, 2:3])) * np.array([0.92, 0.96, 1.05], np.float32)
     sun_rgb = cfg.sun_intensity * np.array([1.0, 0.96, 0.88], np.float32)
-    c = surf.albedo.astype(np.float32) * (lambert[:, None] * sun_rgb + ambient)
+    c = surf.albedo * (lambert[:, None] * sun_rgb + ambient)
     glossy = np.flatnonzero(surf.gloss > 0)
     if glossy.size:
         ng, dg = n[glossy], d[glossy]
@@ -134,22 +162,10 @@ def render_cameras(*, scene: FrameScene, world: StaticWorld, rays: CameraRays, c
         spec = np.where(lambert[glossy] > 0, (rs ** 16) ** 5 * 2.5, 0.0).astype(np.float32)
         c[glossy] = c[glossy] * (1 - fresnel[:, None]) + fresnel[:, None] * (
             sky_color(refl_dir, sun) * 0.8 + spec[:, None])
-    haze = (1 - np.exp(-hits.t[hit] / cfg.haze_distance)).astype(np.float32)
+    t = hits.t[hit]
+    haze = (1 - np.exp(-t / cfg.haze_distance)).astype(np.float32)
     c += (np.array([0.75, 0.8, 0.88], np.float32) - c) * haze[:, None]
     color[hit] = c
-    img = np.sqrt(np.clip(color, 0, 1) ** 0.909) * 255.0  # gamma 2.2
-    if cfg.pixel_noise > 0:
-        img += cfg.pixel_noise * rng.standard_normal(img.shape, dtype=np.float32)
-    img = np.clip(img, 0, 255).astype(np.uint8)
-    depth = np.zeros(len(dirs_a), np.float32)
-    zd = (hits.t[hit] * z_a[hit]).astype(np.float32)
+    zd = (t * z[hit]).astype(np.float32)
     depth[hit] = np.where(zd <= MAX_DEPTH, zd, 0.0)
-    oid = np.full(len(dirs_a), -1, np.int64)
     oid[hit] = scene.object_id[face]
-    out, start = [], 0
-    for h, w in rays.sizes:
-        sl = slice(start, start + h * w)
-        out.append(Render(image=img[sl].reshape(h, w, 3), depth=depth[sl].reshape(h, w),
-                          object_id=oid[sl].reshape(h, w)))
-        start += h * w
-    return out

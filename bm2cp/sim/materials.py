@@ -23,7 +23,7 @@ _GLOSS = np.array([0.0, 0.0, 0.02, 0.0, 0.0, 0.0, 0.15, 0.35, 0.8, 0.02, 0.0, 0.
 
 @dataclass
 class Surface:
-    """Per-hit properties: albedo (R, 3) linear RGB, reflectivity (R,), gloss (R,)."""
+    """Per-hit properties: albedo (R, 3) float32 linear RGB, reflectivity (R,), gloss (R,)."""
 
     albedo: np.ndarray
     reflectivity: np.ndarray
@@ -52,7 +52,7 @@ def value_noise(texture: np.ndarray, x: np.ndarray, y: np.ndarray, cell: float) 
 def surface_at(world: StaticWorld, material: np.ndarray, color: np.ndarray, points: np.ndarray,
                normals: np.ndarray) -> Surface:
     """Surface of R hits given each hit's material id, face colour, world point and (outward) face normal."""
-    albedo = color.astype(np.float64).copy()
+    albedo = color.astype(np.float32)  # a copy
     refl = _REFLECTIVITY[material].copy()
     gloss = _GLOSS[material].copy()
     x, y, z = points[:, 0], points[:, 1], points[:, 2]
@@ -99,4 +99,5 @@ def surface_at(world: StaticWorld, material: np.ndarray, color: np.ndarray, poin
     sel = np.flatnonzero(material == M.FOLIAGE)
     if sel.size:
         albedo[sel] *= (0.7 + 0.6 * value_noise(world.noise_texture, x[sel] + z[sel], y[sel] - z[sel], 0.35))[:, None]
-    return Surface(albedo=np.clip(albedo, 0, 1), reflectivity=refl, gloss=gloss)
+    np.clip(albedo, 0, 1, out=albedo)
+    return Surface(albedo=albedo, reflectivity=refl, gloss=gloss)

@@ -75,6 +75,7 @@ class FrameScene:
         n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
         norm = np.linalg.norm(n, axis=1, keepdims=True)
         self.normals = n / np.maximum(norm, 1e-12)
+        self.normals32 = self.normals.astype(np.float32)
         self.material = soup.material
         self.color = soup.color
         self.object_id = soup.object_id
