@@ -100,3 +100,14 @@ def test_presets_load_with_their_sensor_settings():
     dair = load_sim_config("dair")
     assert dair.format == "dair" and (dair.cameras[0].width, dair.cameras[0].height) == (1920, 1080)
     assert load_sim_config("opv2v-lite", ["lidar.channels=16"]).lidar.channels == 16
+
+
+def test_stats_collect_counts_consistently(make_tiny_cfg):
+    from bm2cp.sim.stats import collect
+
+    st = collect(make_tiny_cfg(), seed=4, scenarios=1, frames=2, min_pixels=10)
+    assert st.frames == 2 and st.in_range > 0
+    assert st.seen_ego <= st.seen_any <= st.in_range
+    assert np.all(st.hit_vehicles <= st.vehicles) and st.points_sum.sum() > 0
+    assert st.camera_visible_sparse <= st.camera_visible
+    assert "by some agent" in st.report()
