@@ -2,11 +2,12 @@
 peak memory, and what each frame transmits.
 
     .venv/bin/python benchmarks/bench_detector.py [--scale lite] [--methods a,b] [--device cpu|cuda]
-        [--points 30000] [--iters 10] [--batch 2]
+        [--points 30000] [--iters 10] [--batch 2] [--threads N]
 
 Each method runs in its own subprocess so that its peak memory (CPU: max RSS; CUDA: max allocated) is its own.
 Input: a synthetic frame of 3 agents, ``--points`` points each (ground + car surfaces, 20 cars) inside the
-scale's range. Latency = forward + postprocess, eval mode, median over ``--iters`` after 2 warm-ups. Training
+scale's range. The models are untrained, so where2comm's selection (and late fusion's box count) is not
+representative of a trained model's communication. Latency = forward + postprocess, eval mode, median over ``--iters`` after 2 warm-ups. Training
 = forward + loss + backward + Adam step on ``--batch`` samples of 3 agents.
 """
 
@@ -124,8 +125,11 @@ def main() -> int:
     ap.add_argument("--points", type=int, default=30000, help="points per agent")
     ap.add_argument("--iters", type=int, default=10)
     ap.add_argument("--batch", type=int, default=2, help="training samples per step (3 agents each)")
+    ap.add_argument("--threads", type=int, default=0, help="torch CPU threads (0 = torch's default)")
     ap.add_argument("--one", help=argparse.SUPPRESS)
     args = ap.parse_args()
+    if args.threads > 0:
+        torch.set_num_threads(args.threads)
     if args.one:
         print(json.dumps(run_one(args.one, args)))
         return 0
@@ -135,7 +139,7 @@ def main() -> int:
           f"{'comm log2':>9} {'comm kB':>9}")
     for method in args.methods.split(","):
         cmd = [sys.executable, __file__, "--one", method] + [f"--{k}={getattr(args, k)}" for k in
-                                                              ("scale", "device", "points", "iters", "batch")]
+                                                              ("scale", "device", "points", "iters", "batch", "threads")]
         res = subprocess.run(cmd, capture_output=True, text=True)
         if res.returncode != 0:
             print(f"{method:<11} failed: {res.stderr.strip().splitlines()[-1] if res.stderr else res.returncode}")

@@ -152,7 +152,9 @@ class CollaborativeDetector(nn.Module):
         extra = cam.messages if cam is not None and cam.messages else [[] for _ in range(b)]
         if self.share == "boxes":
             agent_head = self.head(feats.bev, feats.grid)
-            others = [i for i in range(feats.num_agents) if i not in set(egos)]
+            ego_rows = set(egos)
+            valid = feats.valid.tolist()
+            others = [i for i in range(feats.num_agents) if i not in ego_rows and valid[i]]
             dets: list[Detections | None] = [None] * feats.num_agents
             for i, d in zip(others, self.head.decode(select_head(agent_head, others)) if others else []):
                 dets[i] = d

@@ -100,7 +100,7 @@ def test_no_fusion_ignores_collaborators(tiny_batch):
 def test_collaborator_without_lidar_sends_nothing():
     rng = np.random.default_rng(3)
     batch = make_batch([make_sample(rng, num_agents=3, num_boxes=2, no_lidar_agents=(1,))])
-    for name in ("fcooper", "where2comm", "early"):
+    for name in ("fcooper", "where2comm", "early", "late"):
         model = build_model(name, TINY).eval()
         with torch.no_grad():
             out = model(batch)

@@ -68,14 +68,17 @@ def exchange_points(
 
 
 def boxes_messages(
-    detections: Sequence[Detections], record_len: torch.Tensor, to_ego: torch.Tensor
+    detections: Sequence[Detections | None], record_len: torch.Tensor, to_ego: torch.Tensor
 ) -> list[list[Message]]:
-    """Late fusion: per sample, each collaborator's (K, 8) boxes + scores in its own frame."""
+    """Late fusion: per sample, each collaborator's (K, 8) boxes + scores in its own frame; a collaborator
+    whose detections are ``None`` (it has no sensor of the model) sends nothing."""
     messages = []
     for start, n in zip(sample_offsets(record_len), record_len.tolist()):
         msgs = []
         for j in range(1, int(n)):
             d = detections[start + j]
+            if d is None:
+                continue
             values = torch.cat([d.boxes, d.scores[:, None]], dim=1)
             msgs.append(Message(sender=j, receiver=0, kind="boxes", values=values, transform=to_ego[start + j].float()))
         messages.append(msgs)
