@@ -3,7 +3,8 @@
 name: dair-lite
 format: dair
 world: {layout: grid, blocks_x: 3, blocks_y: 3, block_size_min: 70.0, block_size_max: 95.0}
-traffic: {vehicles_per_100m: 2.2}
+# Denser traffic with more vans, trucks and buses than the OPV2V presets, as in DAIR-V2X-C intersections.
+traffic: {vehicles_per_100m: 3.5, class_weights: {car: 0.45, suv: 0.22, van: 0.15, truck: 0.1, bus: 0.08}}
 agents: {min_cavs: 1, max_cavs: 1, max_distance: 50.0, rsu_prob: 1.0}
 lidar: {channels: 32, fov_up: 7.0, fov_down: -16.0, azimuth_resolution: 0.4, max_range: 72.0,
         mount_x: 0.0, mount_z: 1.9, noise_std: 0.02}
