@@ -81,10 +81,13 @@ def _rsu(world: StaticWorld, near_xy: np.ndarray, k: int, cfg: SimConfig, rng: n
     used.add(node)
     cx, cy = roads.node_xy[node]
     sx, sy = rng.choice([-1.0, 1.0], 2)
+    # On the corner's sidewalk, off the diagonal so the traffic-light pole at the corner does not stand in
+    # front of the sensors, yawed towards the intersection centre.
     off = roads.half_width + cfg.agents.rsu_offset + 1.2
+    px, py = cx + sx * off, cy + sy * (off + 2.5)
     kerb = world.roads.cfg.kerb_height
-    yaw = float(np.arctan2(-sy, -sx))
-    pose = pose_from_xyz_yaw(cx + sx * off, cy + sy * off, kerb, yaw)
+    yaw = float(np.arctan2(cy - py, cx - px))
+    pose = pose_from_xyz_yaw(px, py, kerb, yaw)
     h = cfg.agents.rsu_height
     sid = -2 - k
     pole = M.cylinder(base=(0.0, 0.0, 0.0), radius=0.16, height=h - 0.25, sections=8, material=M.POLE,
