@@ -13,7 +13,7 @@ from bm2cp.models.fusion.collab import ConcatFusion, MaxFusion
 from bm2cp.models.parts import AgentFeatures, BEVGridSpec
 from bm2cp.models.zoo import available_models, build_model
 
-from conftest import TINY, make_batch, make_sample
+from models_synth import TINY, make_batch, make_sample
 
 METHODS = ["no_fusion", "late", "early", "fcooper", "concat", "attention", "where2comm"]
 KIND = {"late": "boxes", "early": "points"}

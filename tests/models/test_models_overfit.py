@@ -1,15 +1,17 @@
-"""A collaborative detector (F-Cooper: pillars, dense BEV messages, warp, max fusion, anchor head) overfits a
-few synthetic frames: AP@0.5 must rise far above chance (an untrained head detects nothing: AP 0)."""
+"""Collaborative detectors overfit a few synthetic frames: AP@0.5 must rise far above chance (the untrained
+head detects nothing: AP 0). F-Cooper (dense messages, warp, max fusion) on a small grid, and Where2comm
+(per-agent confidence, sparse messages, warp, attention fusion) with 3 agents per frame."""
 
 from __future__ import annotations
 
 import numpy as np
+import pytest
 import torch
 
 from bm2cp.eval.evaluator import DetectionEvaluator
 from bm2cp.models.zoo import build_model
 
-from conftest import make_batch, make_sample
+from models_synth import TINY, make_batch, make_sample
 
 SMALL = {
     "grid": {"pc_range": [-19.2, -9.6, -3.0, 19.2, 9.6, 1.0]},  # 48 x 24 cells
@@ -29,20 +31,26 @@ def _ap(model, batch) -> float:
     return ev.evaluate().ap[0.5]
 
 
-def test_fcooper_overfits_synthetic_frames():
+@pytest.mark.parametrize(
+    "name,params,frames,agents,boxes,extent,steps,lr",
+    [
+        ("fcooper", SMALL, 3, 2, 3, (15.0, 6.5), 60, 5e-3),
+        ("where2comm", TINY, 4, 3, 5, (26.0, 12.0), 80, 3e-3),
+    ],
+)
+def test_overfits_synthetic_frames(name, params, frames, agents, boxes, extent, steps, lr):
     torch.manual_seed(0)
     rng = np.random.default_rng(1)
-    batch = make_batch([make_sample(rng, num_agents=2, num_boxes=3, extent=(15.0, 6.5)) for _ in range(2)])
-    model = build_model("fcooper", SMALL)
+    batch = make_batch([make_sample(rng, num_agents=agents, num_boxes=boxes, extent=extent) for _ in range(frames)])
+    model = build_model(name, params)
     assert _ap(model, batch) == 0.0
-    opt = torch.optim.Adam(model.parameters(), lr=5e-3)
+    opt = torch.optim.Adam(model.parameters(), lr=lr)
     first = None
-    for _ in range(45):
+    for _ in range(steps):
         loss = model.loss(model(batch), batch)
         first = first if first is not None else loss.total.item()
         opt.zero_grad()
         loss.total.backward()
         opt.step()
-    assert loss.total.item() < 0.2 * first
-    ap = _ap(model, batch)
-    assert ap > 0.6
+    assert loss.total.item() < 0.1 * first
+    assert _ap(model, batch) > 0.75
