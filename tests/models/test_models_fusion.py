@@ -159,3 +159,51 @@ def test_where2comm_selection_rules():
     comm.train()
     out = comm(feats, record_len=torch.tensor([3]), to_ego=torch.eye(4).expand(3, 4, 4), confidence=conf)
     assert out.mask[1, 0, 1, 2] == 1 or out.mask[1].sum() == 0  # top-K keeps the most confident cell first
+
+
+def test_receiver_uses_only_what_was_sent():
+    """Changing a collaborator's features on cells it did not send changes nothing the ego fuses."""
+    from bm2cp.geometry.poses import pose_from_xyz_yaw
+    from bm2cp.models.comm.receive import receive_bev
+
+    grid = BEVGridSpec(pc_range=(-8, -4, -3, 8, 4, 1), voxel_size=(0.8, 0.8, 4))
+    torch.manual_seed(0)
+    conf = torch.rand(2, 1, grid.ny, grid.nx)
+    bev = torch.randn(2, 4, grid.ny, grid.nx)
+    to_ego = torch.stack([torch.eye(4), torch.tensor(pose_from_xyz_yaw(1.3, -0.4, 0, 0.3), dtype=torch.float32)])
+    comm = Where2commCommunication(threshold=0.6, smooth_kernel=0).eval()
+
+    def fused(b):
+        feats = AgentFeatures(bev=b, grid=grid, valid=torch.tensor([True, True]), occupancy=torch.ones(2, 1, grid.ny, grid.nx))
+        out = comm(feats, record_len=torch.tensor([2]), to_ego=to_ego, confidence=conf)
+        return receive_bev(feats, out, torch.tensor([2])), out
+
+    (maps, mask), out = fused(bev)
+    unsent = conf[1, 0] <= 0.6
+    changed = bev.clone()
+    changed[1][:, unsent] = 1e3
+    (maps2, mask2), _ = fused(changed)
+    assert torch.equal(maps, maps2) and torch.equal(mask, mask2)
+    assert 0 < int(out.mask[1].sum()) < grid.nx * grid.ny and mask[1].sum() > 0
+
+
+def test_late_merge_moves_received_boxes_into_the_ego_frame():
+    import math
+
+    from bm2cp.geometry.poses import pose_from_xyz_yaw
+    from bm2cp.models.comm.exchange import merge_boxes
+    from bm2cp.models.comm.message import Message
+    from bm2cp.models.parts import Detections
+
+    grid = BEVGridSpec(pc_range=(-51.2, -25.6, -3, 51.2, 25.6, 1), voxel_size=(0.8, 0.8, 4))
+    ego = Detections(boxes=torch.tensor([[5.0, 12.0, -1.0, 3.9, 1.6, 1.5, math.pi / 2 + 0.05]]), scores=torch.tensor([0.6]))
+    sent = torch.tensor([[10.0, 0.0, -1.0, 4.0, 1.7, 1.5, 0.0, 0.9], [0.0, -3.0, -1.0, 4.0, 1.7, 1.5, 0.2, 0.5]])
+    t = torch.tensor(pose_from_xyz_yaw(5.0, 2.0, 0.0, math.pi / 2), dtype=torch.float32)
+    msg = Message(sender=1, receiver=0, kind="boxes", values=sent, transform=t)
+    assert msg.num_elements == 16 and msg.num_bytes == 64
+    out = merge_boxes(ego, [msg], grid=grid, nms_iou=0.15, max_out=100)
+    # (10, 0) rotated by 90 deg -> (0, 10), + (5, 2) -> (5, 12): it overlaps the ego's box and wins by score.
+    assert len(out) == 2
+    assert torch.allclose(out.boxes[0], torch.tensor([5.0, 12.0, -1.0, 4.0, 1.7, 1.5, math.pi / 2]), atol=1e-5)
+    assert torch.allclose(out.boxes[1, :2], torch.tensor([8.0, 2.0]), atol=1e-5)
+    assert torch.allclose(out.scores, torch.tensor([0.9, 0.5]))
