@@ -73,3 +73,48 @@ def test_pillar_cap_in_eval_mode():
     pts = torch.from_numpy(np.random.default_rng(0).uniform(-8, 8, (400, 4)).astype(np.float32))
     assert int(enc([pts]).occupancy.sum()) == 7
     assert voxelize([pts], grid=grid, max_points=32, max_voxels=10**6).num_voxels > 7
+
+
+def test_camera_only_composition_is_expressible():
+    """A model without a LiDAR encoder: the parts compose, and agents without a camera send nothing."""
+    from bm2cp.data.sample import Batch
+    from bm2cp.models.backbones.resnet_bev import ResNetBEVBackbone
+    from bm2cp.models.comm.dense import DenseCommunication
+    from bm2cp.models.detector import CollaborativeDetector
+    from bm2cp.models.fusion.collab import MaxFusion
+    from bm2cp.models.heads.anchor_head import AnchorHead
+    from bm2cp.models.parts import CameraEncoder, CameraFeatures
+
+    grid = BEVGridSpec(pc_range=(-12.8, -6.4, -3.0, 12.8, 6.4, 1.0), voxel_size=(0.8, 0.8, 4.0))
+
+    class LearnedMapCamera(CameraEncoder):
+        """Test double: a learned BEV map for every agent with a camera."""
+
+        def __init__(self) -> None:
+            super().__init__()
+            self.grid, self.out_channels = grid, 8
+            self.map = torch.nn.Parameter(torch.randn(8, grid.ny, grid.nx))
+
+        def forward(self, batch: Batch) -> CameraFeatures:
+            on = batch.has_camera.float().view(-1, 1, 1, 1)
+            return CameraFeatures(bev=self.map[None] * on, grid=grid, valid=batch.has_camera,
+                                  occupancy=on.expand(-1, 1, grid.ny, grid.nx))
+
+    backbone = ResNetBEVBackbone(in_channels=8, layers=[1, 1], strides=[1, 2], filters=[8, 8],
+                                 upsample_strides=[1, 2], upsample_filters=[8, 8], shrink_channels=None)
+    model = CollaborativeDetector(
+        lidar_encoder=None, camera_encoder=LearnedMapCamera(), backbone=backbone,
+        head=AnchorHead(in_channels=16, grid=grid), communication=DenseCommunication(),
+        fusion=MaxFusion(channels=16),
+    )
+    assert model.modalities == "camera"
+    batch = Batch(record_len=torch.tensor([3]), to_ego=torch.eye(4).expand(3, 4, 4).clone(), points=[None] * 3,
+                  cameras=None, has_lidar=torch.zeros(3, dtype=torch.bool),
+                  has_camera=torch.tensor([True, False, True]), gt_boxes=[torch.tensor([[1.0, 0.5, -1.0, 3.9, 1.6, 1.5, 0.2]])])
+    out = model(batch)
+    model.loss(out, batch).total.backward()
+    assert model.camera_encoder.map.grad.abs().sum() > 0
+    assert [m.sender for m in out.messages[0]] == [2]
+    assert len(model.postprocess(out, batch)) == 1
+    with pytest.raises(ValueError, match="LiDAR or a camera"):
+        CollaborativeDetector(lidar_encoder=None, backbone=backbone, head=model.head, share="none")
