@@ -29,10 +29,12 @@ class FrameResult:
         boxes: (K, 7) float32 detections ``(x, y, z, l, w, h, yaw)`` in the ego LiDAR frame.
         scores: (K,) float32 detection scores.
         gt_boxes: (M, 7) float32 GT boxes in the ego LiDAR frame.
-        num_elements: numbers transmitted to the ego (values + indices, all messages of the sample).
-        num_value_elements: transmitted feature values only (the paper's ``|F|_0``).
-        num_bytes: bytes transmitted to the ego.
-        num_messages: messages the ego received.
+        num_elements: numbers transmitted for this ego's result (values + indices of every message of the
+            sample, any kind and direction: BM2CP's depth shares between collaborators included).
+        num_value_elements: the paper's ``|F_{j->i}|_0``: values of the perception payload the ego received
+            (``receiver == 0``, kinds "bev" / "points" / "boxes"; depth shares are counted in the totals only).
+        num_bytes: bytes of every message of the sample (values + indices at their dtypes).
+        num_messages: messages of the sample.
     """
 
     index: int
@@ -51,6 +53,11 @@ class FrameResult:
 def _to_numpy(t: torch.Tensor, cols: int | None = None) -> np.ndarray:
     a = t.detach().to("cpu", torch.float32).numpy()
     return a.reshape(-1, cols) if cols else a.reshape(-1)
+
+
+def _is_paper_payload(message) -> bool:
+    """What the paper's Comm column counts: perception payload received by the ego, not depth shares."""
+    return message.receiver == 0 and message.kind != "depth"
 
 
 @torch.no_grad()
@@ -75,7 +82,7 @@ def run_inference(model: torch.nn.Module, loader: Iterable, indices: Sequence[in
                     ego_id=int(sample.ego_id), boxes=_to_numpy(det.boxes, 7), scores=_to_numpy(det.scores),
                     gt_boxes=_to_numpy(batch.gt_boxes[b], 7),
                     num_elements=sum(m.num_elements for m in msgs),
-                    num_value_elements=sum(m.num_value_elements for m in msgs),
+                    num_value_elements=sum(m.num_value_elements for m in msgs if _is_paper_payload(m)),
                     num_bytes=sum(m.num_bytes for m in msgs), num_messages=len(msgs)))
     finally:
         bar.close()
