@@ -1,0 +1,1 @@
+"""Pictures: frames of a dataset (BEV + cameras + depth)."""
