@@ -296,7 +296,7 @@ def _encode_image(path: Path, img: Image.Image) -> bytes:
     if fmt is None:
         raise ValueError(f"{path}: image files must end in .png, .jpg or .jpeg")
     buf = io.BytesIO()
-    img.save(buf, format=fmt, **({"quality": 95} if fmt == "JPEG" else {}))
+    img.save(buf, format=fmt, **({"quality": 95} if fmt == "JPEG" else {"compress_level": 1}))
     return buf.getvalue()
 
 

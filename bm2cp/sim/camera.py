@@ -114,7 +114,9 @@ def render_cameras(*, scene: FrameScene, world: StaticWorld, rays: CameraRays, c
         sl = slice(s0, min(s0 + CHUNK, r))
         _render_chunk(scene, world, origins_a[sl], dirs_a[sl], z_a[sl], body, sun, cfg, color[sl], depth[sl],
                       oid[sl])
-    img = np.sqrt(np.clip(color, 0, 1) ** 0.909) * 255.0  # gamma 2.2
+    img = np.clip(color, 0, 1, out=color)
+    np.power(img, 0.909 / 2, out=img)  # gamma 2.2, one pass in place
+    img *= 255.0
     if cfg.pixel_noise > 0:
         img += cfg.pixel_noise * rng.standard_normal(img.shape, dtype=np.float32)
     img = np.clip(img, 0, 255).astype(np.uint8)

@@ -28,7 +28,8 @@ def rotate(x: np.ndarray, r: np.ndarray) -> np.ndarray:
 
 def dot3(x: np.ndarray, v: np.ndarray) -> np.ndarray:
     """(N, 3) rows dotted with one 3-vector, without BLAS (see :func:`rotate`)."""
-    v = np.asarray(v, dtype=np.float64)
+    # In x's dtype: a float64 scalar would promote float32 rows to a float64 pass.
+    v = np.asarray(v, dtype=x.dtype if x.dtype.kind == "f" else np.float64)
     return x[:, 0] * v[0] + x[:, 1] * v[1] + x[:, 2] * v[2]
 
 

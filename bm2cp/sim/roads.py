@@ -210,17 +210,26 @@ class GridRoads:
         u = x - self.xs[np.argmin(np.abs(x[:, None] - self.xs[None]), axis=1)]
         v = y - self.ys[np.argmin(np.abs(y[:, None] - self.ys[None]), axis=1)]
         hw, lw, n = self.half_width, self.lane_width, self.n_lanes
-        in_int = (np.abs(u) < hw) & (np.abs(v) < hw)
         white = np.zeros(len(xy), bool)
         yellow = np.zeros(len(xy), bool)
-        for lat, along, edge, approach in ((u, y, np.abs(v) - hw, np.sign(u) == -np.sign(v)),
-                                           (v, x, np.abs(u) - hw, np.sign(v) == np.sign(u))):
-            on = (np.abs(lat) < hw) & ~in_int
-            a = np.abs(lat)
-            yellow |= on & (a > 0.06) & (a < 0.18) & (edge > 0.0)
-            for k in range(1, n):
-                white |= on & (np.abs(a - k * lw) < 0.07) & (np.mod(along, 9.0) < 3.0) & (edge > 5.0)
-            white |= on & (np.abs(a - n * lw) < 0.08) & (edge > 5.0)
-            white |= on & approach & (a < n * lw) & (edge > 3.6) & (edge < 4.05)
-            white |= on & (edge > 0.4) & (edge < 3.2) & (np.mod(lat, 1.1) < 0.55) & (a < n * lw + 0.3)
+        # The two road directions are disjoint (|u| < hw with |v| >= hw, or the reverse; intersections have
+        # no paint but crosswalks), so each runs its tests on its own points only.
+        for lat, along, other in ((u, y, v), (v, x, u)):
+            idx = np.flatnonzero((np.abs(lat) < hw) & (np.abs(other) >= hw))
+            if not idx.size:
+                continue
+            la, al, ot = lat[idx], along[idx], other[idx]
+            a = np.abs(la)
+            edge = np.abs(ot) - hw
+            approach = (np.sign(la) == -np.sign(ot)) if lat is u else (np.sign(la) == np.sign(ot))
+            yellow[idx] = (a > 0.06) & (a < 0.18) & (edge > 0.0)
+            w = np.zeros(len(idx), bool)
+            if n > 1:
+                dash = (np.mod(al, 9.0) < 3.0) & (edge > 5.0)
+                for k in range(1, n):
+                    w |= (np.abs(a - k * lw) < 0.07) & dash
+            w |= (np.abs(a - n * lw) < 0.08) & (edge > 5.0)
+            w |= approach & (a < n * lw) & (edge > 3.6) & (edge < 4.05)
+            w |= (edge > 0.4) & (edge < 3.2) & (np.mod(la, 1.1) < 0.55) & (a < n * lw + 0.3)
+            white[idx] = w
         return white, yellow
