@@ -132,42 +132,68 @@ def render_cameras(*, scene: FrameScene, world: StaticWorld, rays: CameraRays, c
 def _render_chunk(scene: FrameScene, world: StaticWorld, origins: np.ndarray, dirs: np.ndarray, z: np.ndarray,
                   body: OwnBody | None, sun: np.ndarray, cfg: RenderConfig, color: np.ndarray, depth: np.ndarray,
                   oid: np.ndarray) -> None:
-    """Cast and shade one chunk of camera rays, writing linear colour, depth and object ids in place."""
+    """Cast and shade one chunk of camera rays, writing linear colour, depth and object ids in place.
+
+    Shading runs in float32 on the hit rays only, reusing each gathered array and updating in place (the
+    gathers and temporaries, not the arithmetic, bound its speed); hit points stay float64 for the textures.
+    """
+    f32 = np.float32
+    sun32 = sun.astype(f32)
     owner = np.zeros(len(dirs), np.int64) if body is not None else None
     hits = scene.cast(origins, dirs, owner=owner, bodies=[body] if body is not None else None, drop_own=False)
-    hit = np.flatnonzero(hits.hit)
-    miss = np.flatnonzero(~hits.hit)
-    color[miss] = sky_color(dirs[miss], sun)
+    is_hit = hits.face >= 0
+    hit = np.flatnonzero(is_hit)
+    if hit.size < len(dirs):
+        miss = np.flatnonzero(~is_hit)
+        color[miss] = sky_color(dirs[miss], sun32)
+    if not hit.size:
+        return
     face = hits.face[hit]
     n = scene.normals32[face]
     d = dirs[hit]
-    facing = np.einsum("ij,ij->i", n, d)
-    n *= np.where(facing > 0, -1.0, 1.0).astype(np.float32)[:, None]
-    p = hits.points_at(hit)
+    np.negative(n, out=n, where=(np.einsum("ij,ij->i", n, d) > 0)[:, None])  # face the camera
+    t = hits.t[hit]
+    p = origins[hit] + d * t[:, None]  # float64 world points (as Hits.points_at)
     surf = surface_at(world, scene.material[face], scene.color[face], p, n)
-    lambert = np.clip(dot3(n, sun), 0, None).astype(np.float32)
+    lambert = dot3(n, sun32)
+    np.maximum(lambert, 0, out=lambert)
     if cfg.shadows:
         li = np.flatnonzero(lambert > 0)  # shadow rays only for camera hits facing the sun
         if li.size:
-            shadowed = scene.occluded(p[li] + n[li] * 0.03, np.broadcast_to(sun, (len(li), 3)))
+            shadowed = scene.occluded(p[li] + n[li] * 0.03, np.broadcast_to(sun32, (len(li), 3)))
             lambert[li[shadowed]] = 0.0
-    ambient = (cfg.ambient * (0.55 + 0.45 * n[:, 2:3])) * np.array([0.92, 0.96, 1.05], np.float32)
-    sun_rgb = cfg.sun_intensity * np.array([1.0, 0.96, 0.88], np.float32)
-    c = surf.albedo * (lambert[:, None] * sun_rgb + ambient)
+    # c = albedo * (sun + hemispheric ambient), built in one (K, 3) buffer.
+    light = lambert[:, None] * (cfg.sun_intensity * np.array([1.0, 0.96, 0.88], f32))
+    sky_amb = (0.55 + 0.45 * n[:, 2]).astype(f32, copy=False)
+    light += sky_amb[:, None] * (cfg.ambient * np.array([0.92, 0.96, 1.05], f32))
+    c = surf.albedo  # a fresh array, shaded in place
+    c *= light
     glossy = np.flatnonzero(surf.gloss > 0)
     if glossy.size:
         ng, dg = n[glossy], d[glossy]
         cos_v = np.abs(np.einsum("ij,ij->i", ng, dg))
-        refl_dir = dg + 2 * cos_v[:, None] * ng
-        fresnel = (surf.gloss[glossy] * (0.12 + 0.88 * (1 - cos_v) ** 5)).astype(np.float32)
-        rs = np.clip(dot3(refl_dir, sun), 0, 1).astype(np.float32)
-        spec = np.where(lambert[glossy] > 0, (rs ** 16) ** 5 * 2.5, 0.0).astype(np.float32)
-        c[glossy] = c[glossy] * (1 - fresnel[:, None]) + fresnel[:, None] * (
-            sky_color(refl_dir, sun) * 0.8 + spec[:, None])
-    t = hits.t[hit]
-    haze = (1 - np.exp(-t / cfg.haze_distance)).astype(np.float32)
-    c += (np.array([0.75, 0.8, 0.88], np.float32) - c) * haze[:, None]
+        refl_dir = ng * (2 * cos_v)[:, None]
+        refl_dir += dg
+        fresnel = (1 - cos_v) ** 5
+        fresnel *= 0.88
+        fresnel += 0.12
+        fresnel *= surf.gloss[glossy].astype(f32)
+        refl = sky_color(refl_dir, sun32)
+        refl *= 0.8
+        rs = dot3(refl_dir, sun32)
+        lit = np.flatnonzero((rs > 0) & (lambert[glossy] > 0))
+        if lit.size:
+            r = np.minimum(rs[lit], 1)
+            refl[lit] += (((r ** 16) ** 5) * 2.5)[:, None]
+        cg = c[glossy]
+        cg += (refl - cg) * fresnel[:, None]
+        c[glossy] = cg
+    t32 = t.astype(f32)
+    haze = np.exp(t32 * f32(-1.0 / cfg.haze_distance))
+    np.subtract(1, haze, out=haze)
+    c += (np.array([0.75, 0.8, 0.88], f32) - c) * haze[:, None]
     color[hit] = c
-    zd = (t * z[hit]).astype(np.float32)
-    depth[hit] = np.where(zd <= MAX_DEPTH, zd, 0.0)
+    zd = t32 * z[hit]
+    zd[zd > MAX_DEPTH] = 0.0
+    depth[hit] = zd
     oid[hit] = scene.object_id[face]

@@ -43,9 +43,13 @@ def value_noise(texture: np.ndarray, x: np.ndarray, y: np.ndarray, cell: float) 
     fx, fy = (gx - fx0).astype(np.float32), (gy - fy0).astype(np.float32)
     ix = fx0.astype(np.int64) % size
     iy = fy0.astype(np.int64) % size
-    ix1, iy1 = (ix + 1) % size, (iy + 1) % size
-    a, b = texture[iy, ix], texture[iy, ix1]
-    c, d = texture[iy1, ix], texture[iy1, ix1]
+    ix1, iy1 = ix + 1, iy + 1
+    ix1[ix1 == size] = 0
+    iy1[iy1 == size] = 0
+    flat = texture.reshape(-1)  # 1-D gathers are cheaper than 2-D fancy indexing
+    r0, r1 = iy * size, iy1 * size
+    a, b = flat[r0 + ix], flat[r0 + ix1]
+    c, d = flat[r1 + ix], flat[r1 + ix1]
     return (a + (b - a) * fx) * (1 - fy) + (c + (d - c) * fx) * fy
 
 

@@ -207,8 +207,8 @@ class GridRoads:
         on the approach side and zebra crosswalks at each intersection.
         """
         x, y = xy[:, 0], xy[:, 1]
-        u = x - self.xs[np.argmin(np.abs(x[:, None] - self.xs[None]), axis=1)]
-        v = y - self.ys[np.argmin(np.abs(y[:, None] - self.ys[None]), axis=1)]
+        u = x - _nearest(self.xs, x)
+        v = y - _nearest(self.ys, y)
         hw, lw, n = self.half_width, self.lane_width, self.n_lanes
         white = np.zeros(len(xy), bool)
         yellow = np.zeros(len(xy), bool)
@@ -233,3 +233,11 @@ class GridRoads:
             w |= (edge > 0.4) & (edge < 3.2) & (np.mod(la, 1.1) < 0.55) & (a < n * lw + 0.3)
             white[idx] = w
         return white, yellow
+
+
+def _nearest(grid: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """Nearest value of the sorted ``grid`` to each x (the lower one on a tie, as argmin picks)."""
+    hi = np.clip(np.searchsorted(grid, x), 1, len(grid) - 1) if len(grid) > 1 else np.zeros(len(x), np.int64)
+    lo = np.maximum(hi - 1, 0)
+    g_lo, g_hi = grid[lo], grid[hi]
+    return np.where(np.abs(x - g_lo) <= np.abs(x - g_hi), g_lo, g_hi)
