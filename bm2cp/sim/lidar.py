@@ -48,7 +48,8 @@ def scan(*, scene: FrameScene, world: StaticWorld, cfg: LidarConfig, lidar_pose:
     dirs = rotate(d_local, rot)
     origins = np.broadcast_to(lidar_pose[:3, 3], dirs.shape)
     owner = np.zeros(len(dirs), np.int64) if body is not None else None
-    hits = scene.cast(origins, dirs, owner=owner, bodies=[body] if body is not None else None, drop_own=True)
+    hits = scene.cast(origins, dirs, owner=owner, bodies=[body] if body is not None else None, drop_own=True,
+                      max_t=cfg.max_range)
     keep = hits.hit & (hits.t >= cfg.min_range) & (hits.t <= cfg.max_range)
     idx = np.flatnonzero(keep)
     face = hits.face[idx]

@@ -88,25 +88,29 @@ class FrameScene:
     def num_faces(self) -> int:
         return int(self.soup.num_faces)
 
-    def _first(self, origins: np.ndarray, dirs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def _first(self, origins: np.ndarray, dirs: np.ndarray, max_t: float | None = None
+               ) -> tuple[np.ndarray, np.ndarray]:
         if len(origins) == 0:
             return np.zeros(0, np.int64), np.zeros(0)
         o = np.ascontiguousarray(origins - self._shift, dtype=np.float32)
-        res = self._embree.run(o, np.ascontiguousarray(dirs, dtype=np.float32), output=1)
+        # A finite tfar lets Embree stop traversing boxes beyond it (rays that would hit only there miss).
+        dists = None if max_t is None else np.full(len(o), max_t, np.float32)
+        res = self._embree.run(o, np.ascontiguousarray(dirs, dtype=np.float32), dists, output=1)
         face = res["primID"].astype(np.int64)
         t = res["tfar"].astype(np.float64)
         t[face < 0] = np.inf
         return face, t
 
     def cast(self, origins: np.ndarray, dirs: np.ndarray, *, owner: np.ndarray | None = None,
-             bodies: list[OwnBody] | None = None, drop_own: bool = False) -> Hits:
+             bodies: list[OwnBody] | None = None, drop_own: bool = False, max_t: float | None = None) -> Hits:
         """First hits of rays ``origins + t * dirs`` (dirs unit length).
 
         ``origins`` (R, 3) may be a broadcast view, ``dirs`` float32 or float64. ``owner`` (R,) indexes
         ``bodies`` per ray (-1: none). Rays hitting their owner's body are dropped (``drop_own``) or re-cast
-        from the exit of the owner's bounding box.
+        from the exit of the owner's bounding box. With ``max_t``, nothing beyond that distance is hit
+        (the re-cast of ``drop_own=False`` ignores it).
         """
-        face, t = self._first(origins, dirs)
+        face, t = self._first(origins, dirs, max_t)
         if owner is not None and bodies:
             own_ids = np.array([b.object_id for b in bodies], dtype=np.int64)
             h = face >= 0
