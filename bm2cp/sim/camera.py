@@ -24,7 +24,7 @@ from bm2cp.sim.world import StaticWorld
 #: OpenCV camera axes (x right, y down, z forward) expressed in a mount frame (x forward, y left, z up).
 CV_TO_MOUNT = np.array([[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
 MAX_DEPTH = 255.0
-CHUNK = 1 << 17  # rays per cast-and-shade chunk
+CHUNK = 1 << 16  # rays per cast-and-shade chunk (measured: 2^15-2^16 fastest, 2^18 10 % slower)
 
 
 def intrinsic_of(cfg: CameraConfig) -> np.ndarray:
@@ -189,9 +189,10 @@ def _render_chunk(scene: FrameScene, world: StaticWorld, origins: np.ndarray, di
         cg += (refl - cg) * fresnel[:, None]
         c[glossy] = cg
     t32 = t.astype(f32)
-    haze = np.exp(t32 * f32(-1.0 / cfg.haze_distance))
-    np.subtract(1, haze, out=haze)
-    c += (np.array([0.75, 0.8, 0.88], f32) - c) * haze[:, None]
+    clear = np.exp(t32 * f32(-1.0 / cfg.haze_distance))  # c + (haze_rgb - c) * (1 - clear)
+    c *= clear[:, None]
+    np.subtract(1, clear, out=clear)
+    c += clear[:, None] * np.array([0.75, 0.8, 0.88], f32)
     color[hit] = c
     zd = t32 * z[hit]
     zd[zd > MAX_DEPTH] = 0.0

@@ -38,19 +38,34 @@ def _hash(ix: np.ndarray, iy: np.ndarray) -> np.ndarray:
 def value_noise(texture: np.ndarray, x: np.ndarray, y: np.ndarray, cell: float) -> np.ndarray:
     """Smooth noise in [0, 1) with feature size ``cell`` metres: bilinear lookup in a tiling random texture."""
     size = texture.shape[0]
-    gx, gy = x / cell, y / cell
+    # Texture padded by one wrapped row and column: the four corners are base, base+1, base+w, base+w+1.
+    w = size + 1
+    flat = np.pad(texture, ((0, 1), (0, 1)), mode="wrap").reshape(-1)
+    gx, gy = x * (1.0 / cell), y * (1.0 / cell)
     fx0, fy0 = np.floor(gx), np.floor(gy)
     fx, fy = (gx - fx0).astype(np.float32), (gy - fy0).astype(np.float32)
-    ix = fx0.astype(np.int64) % size
-    iy = fy0.astype(np.int64) % size
-    ix1, iy1 = ix + 1, iy + 1
-    ix1[ix1 == size] = 0
-    iy1[iy1 == size] = 0
-    flat = texture.reshape(-1)  # 1-D gathers are cheaper than 2-D fancy indexing
-    r0, r1 = iy * size, iy1 * size
-    a, b = flat[r0 + ix], flat[r0 + ix1]
-    c, d = flat[r1 + ix], flat[r1 + ix1]
-    return (a + (b - a) * fx) * (1 - fy) + (c + (d - c) * fx) * fy
+    ix, iy = fx0.astype(np.int64), fy0.astype(np.int64)
+    if size & (size - 1) == 0:  # power of two: a mask is the (non-negative) modulo
+        ix &= size - 1
+        iy &= size - 1
+    else:
+        ix %= size
+        iy %= size
+    base = iy * w
+    base += ix
+    a, b = flat[base], flat[base + 1]
+    base += w
+    c, d = flat[base], flat[base + 1]
+    b -= a
+    b *= fx
+    a += b  # top row
+    d -= c
+    d *= fx
+    c += d  # bottom row
+    c -= a
+    c *= fy
+    a += c
+    return a
 
 
 def surface_at(world: StaticWorld, material: np.ndarray, color: np.ndarray, points: np.ndarray,
