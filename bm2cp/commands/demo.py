@@ -4,12 +4,15 @@ Steps (each one a `bm2cp` subcommand, so every step can also be run by hand):
   1. `bm2cp simulate --preset opv2v-lite` writes an OPV2V-layout dataset to OUT/data (resumes if present);
   2. `bm2cp check-dataset` validates it;
   3. `bm2cp visualize` draws one frame (BEV of all agents' points + GT boxes, camera images, depth);
-  4. `bm2cp train lite-METHOD` for each method (a short schedule by default; resumes if interrupted);
-  5. `bm2cp eval` on the test split: AP@0.3/0.5/0.7 and communication volume per method;
-  6. OUT/report.md: one table comparing the methods.
+  4. `bm2cp eval` of the packaged lite weights (bm2cp/pretrained, trained on other synthetic scenes; see the
+     README there) on the new test split: AP@0.3/0.5/0.7 and communication volume per method;
+  5. `bm2cp train lite-METHOD` of a few methods from scratch on the new data (a short schedule by default;
+     resumes if interrupted), then `bm2cp eval` of each;
+  6. OUT/report.md: one table of all of it.
 
-The default sizes are chosen to finish in a few minutes on 2 CPU cores; they show the pipeline working end to
-end, not the accuracy of a converged model (use `--epochs`, `--scenarios` and `--frames` for that).
+The default sizes finish in a few minutes on 2 CPU cores. The models trained here see a few dozen frames for
+two epochs, so their AP stays near 0: they show the training loop working end to end, while the packaged
+weights show what a trained model does (use `--epochs`, `--scenarios` and `--frames` to train for real).
 """
 
 from __future__ import annotations
@@ -21,14 +24,20 @@ from pathlib import Path
 
 from bm2cp.errors import ConfigError
 
+PRETRAINED = Path(__file__).resolve().parent.parent / "pretrained"
+
 NAME = "demo"
 HELP = "simulate a small dataset, check it, train and evaluate methods, write a report (the default job)"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", type=Path, default=Path("runs/demo"), help="output folder (default runs/demo)")
+    parser.add_argument("--pretrained", default="no_fusion,attention,where2comm,bm2cp",
+                        help="comma-separated methods whose packaged lite weights are evaluated "
+                        "(default no_fusion,attention,where2comm,bm2cp; empty: none)")
     parser.add_argument("--methods", default="no_fusion,bm2cp",
-                        help="comma-separated methods of the zoo to train and compare (default no_fusion,bm2cp)")
+                        help="comma-separated methods to train from scratch and evaluate (default no_fusion,bm2cp; "
+                        "empty: none)")
     parser.add_argument("--scenarios", default="train=2,validate=1,test=1",
                         help="scenarios per split for the simulator (default train=2,validate=1,test=1)")
     parser.add_argument("--frames", type=int, default=12, help="frames per scenario (default 12)")
@@ -58,8 +67,13 @@ def run(args: argparse.Namespace) -> int:
     from bm2cp.config import read_yaml_mapping
 
     methods = [m.strip() for m in args.methods.split(",") if m.strip()]
-    if not methods:
-        raise ConfigError("--methods: name at least one method")
+    pretrained = [m.strip() for m in args.pretrained.split(",") if m.strip()]
+    missing = [m for m in pretrained if not (PRETRAINED / f"lite-{m}.safetensors").is_file()]
+    if missing:
+        have = sorted(p.stem[len("lite-"):] for p in PRETRAINED.glob("lite-*.safetensors"))
+        raise ConfigError(f"--pretrained: no packaged weights for {missing}; packaged: {have}")
+    if not methods and not pretrained:
+        raise ConfigError("--methods and --pretrained are both empty: nothing to do")
     out: Path = args.out
     data = out / "data"
     _step("simulate", ["simulate", "--preset", "opv2v-lite", "--out", str(data), "--scenarios", args.scenarios,
@@ -68,6 +82,11 @@ def run(args: argparse.Namespace) -> int:
     _step("check", ["check-dataset", str(data), "--no-progress"])
     _step("visualize", ["visualize", str(data), "--split", "test", "--out", str(out / "pictures")])
     rows = []
+    for method in pretrained:
+        result = out / "results" / f"pretrained-{method}.yaml"
+        _step(f"eval packaged {method}", ["eval", str(PRETRAINED / f"lite-{method}.safetensors"),
+                                          f"data.root={data.resolve()}", "--split", "test", "--out", str(result)])
+        rows.append((f"{method} (packaged weights)", read_yaml_mapping(result)))
     for method in methods:
         run_dir = out / "runs" / method
         _step(f"train {method}", ["train", f"lite-{method}", f"data.root={data.resolve()}",
@@ -76,10 +95,10 @@ def run(args: argparse.Namespace) -> int:
         result = out / "results" / f"{method}.yaml"
         _step(f"eval {method}", ["eval", str(run_dir), "--split", "test", "--out", str(result),
                                  "--viz", "2"])
-        rows.append((method, read_yaml_mapping(result)))
+        rows.append((f"{method} (trained here, {args.epochs} epochs)", read_yaml_mapping(result)))
     lines = ["# bm2cp demo report", "",
              f"Data: `{data}` (opv2v-lite, scenarios {args.scenarios}, {args.frames} frames each); "
-             f"{args.epochs} training epoch(s) per method; test split.", "",
+             "test split. Packaged weights: see bm2cp/pretrained/README.md.", "",
              "| method | AP@0.3 | AP@0.5 | AP@0.7 | Comm log2 (paper) | bytes/frame (all messages) |",
              "|---|---|---|---|---|---|"]
     for method, res in rows:
