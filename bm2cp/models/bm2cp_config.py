@@ -15,7 +15,7 @@ from typing import Any, Literal
 
 from bm2cp.config import config_from_dict, read_yaml_mapping
 from bm2cp.errors import ConfigError
-from bm2cp.models.config import CONFIG_DIR, SCALES, DetectorConfig
+from bm2cp.models.config import CONFIG_DIR, SCALES, DetectorConfig, merge_params
 
 
 @dataclass(kw_only=True)
@@ -96,14 +96,6 @@ class BM2CPConfig:
 
     detector: DetectorConfig = field(default_factory=DetectorConfig)
     bm2cp: BM2CPSections = field(default_factory=BM2CPSections)
-
-
-def merge_params(base: dict, over: dict) -> dict:
-    """``over`` merged into ``base`` recursively (mappings merge, other values replace)."""
-    out = dict(base)
-    for k, v in over.items():
-        out[k] = merge_params(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
-    return out
 
 
 def bm2cp_config(params: dict[str, Any] | None = None) -> BM2CPConfig:

@@ -24,7 +24,8 @@ from __future__ import annotations
 from typing import Any
 
 from bm2cp.errors import ConfigError
-from bm2cp.models.bm2cp_config import BM2CPConfig, merge_params, bm2cp_config
+from bm2cp.models.bm2cp_config import BM2CPConfig, bm2cp_config
+from bm2cp.models.config import merge_params
 from bm2cp.models.camera.depth_loss import DepthLoss
 from bm2cp.models.camera.lss import LiftSplatEncoder
 from bm2cp.models.comm.preference import PreferenceCommunication

@@ -103,10 +103,11 @@ class DetectorConfig:
     fusion: FusionConfig = field(default_factory=FusionConfig)
 
 
-def _merge(base: dict, over: dict) -> dict:
+def merge_params(base: dict, over: dict) -> dict:
+    """``over`` merged into ``base`` recursively (mappings merge, other values replace)."""
     out = dict(base)
     for k, v in over.items():
-        out[k] = _merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+        out[k] = merge_params(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
     return out
 
 
@@ -118,4 +119,4 @@ def detector_config(params: dict[str, Any] | None = None) -> DetectorConfig:
         raise ConfigError(f"model.params.scale: {scale!r} is not one of {list(SCALES)}")
     path = CONFIG_DIR / f"pointpillars_{scale}.yaml"
     base = read_yaml_mapping(path)
-    return config_from_dict(DetectorConfig, _merge(base, params), source=str(path))
+    return config_from_dict(DetectorConfig, merge_params(base, params), source=str(path))
