@@ -24,3 +24,20 @@ def test_bad_input_is_one_line_not_a_traceback(tmp_path):
     assert proc.returncode == 2
     assert "Traceback" not in proc.stderr
     assert "nope" in proc.stderr
+
+
+def test_overrides_are_accepted_after_flags():
+    from bm2cp.cli import parse_args
+
+    args = parse_args(build_parser(), ["eval", "runs/x", "a.b=1", "--split", "test", "model.params.comm.threshold=0.05"])
+    assert args.split == "test"
+    assert args.overrides == ["a.b=1", "model.params.comm.threshold=0.05"]
+
+
+def test_unknown_flag_is_still_an_error(capsys):
+    import pytest
+
+    with pytest.raises(SystemExit) as exc:
+        main(["eval", "runs/x", "--no-such-flag"])
+    assert exc.value.code == 2
+    assert "--no-such-flag" in capsys.readouterr().err
