@@ -77,11 +77,15 @@ class ModelSection:
 
 @dataclass(kw_only=True)
 class OptimConfig:
-    """Adam with a multi-step schedule (REFERENCES.md section 4).
+    """Adam with a multi-step (REFERENCES.md section 4) or warm-up + cosine schedule (``bm2cp.engine.schedule``).
 
     Attributes:
-        lr: initial learning rate; weight_decay: Adam's L2 term (``torch.optim.Adam(weight_decay=...)``).
-        milestones: epochs at which the rate is multiplied by ``gamma``.
+        lr: initial (multistep) or peak (cosine) learning rate; weight_decay: Adam's L2 term
+            (``torch.optim.Adam(weight_decay=...)``).
+        schedule: ``multistep`` or ``cosine``.
+        milestones: epochs at which the rate is multiplied by ``gamma`` (multistep).
+        warmup_epochs: cosine warm-up length in epochs (may be fractional); min_lr_factor: the cosine's final
+            rate as a fraction of ``lr``.
         epochs: training epochs; batch_size: samples per step *per process*.
         grad_clip: max global gradient norm, ``null`` = no clipping.
     """
@@ -89,8 +93,11 @@ class OptimConfig:
     lr: float = 2e-3
     weight_decay: float = 1e-4
     betas: tuple[float, float] = (0.9, 0.999)
+    schedule: str = "multistep"
     milestones: list[int] = field(default_factory=lambda: [10, 20])
     gamma: float = 0.1
+    warmup_epochs: float = 0.5
+    min_lr_factor: float = 0.01
     epochs: int = 30
     batch_size: int = 2
     grad_clip: float | None = 10.0
@@ -102,6 +109,11 @@ class OptimConfig:
             raise ConfigError(f"optim.epochs ({self.epochs}) and batch_size ({self.batch_size}) must be >= 1")
         if self.grad_clip is not None and self.grad_clip <= 0:
             raise ConfigError(f"optim.grad_clip: {self.grad_clip} must be positive or null")
+        if self.schedule not in ("multistep", "cosine"):
+            raise ConfigError(f"optim.schedule: {self.schedule!r} is not one of multistep, cosine")
+        if not 0 <= self.warmup_epochs < self.epochs or not 0 < self.min_lr_factor <= 1:
+            raise ConfigError(f"optim.warmup_epochs ({self.warmup_epochs}) must be in [0, epochs) and "
+                              f"optim.min_lr_factor ({self.min_lr_factor}) in (0, 1]")
 
 
 @dataclass(kw_only=True)

@@ -1,7 +1,7 @@
 """The training loop: one code path for one process and for ``torchrun`` (DistributedDataParallel).
 
 ``train(cfg, run_dir=..., resume=...)`` builds the model and datasets (:mod:`bm2cp.engine.builders`, or a
-``factory`` given by the caller), then runs ``cfg.optim.epochs`` epochs of Adam with the multi-step schedule,
+``factory`` given by the caller), then runs ``cfg.optim.epochs`` epochs of Adam with the configured schedule,
 validates (AP at ``cfg.eval.iou_thresholds``), logs to TensorBoard and ``<run>/metrics.jsonl`` (rank 0) and
 writes checkpoints (:mod:`bm2cp.engine.checkpoint`) at the end of every epoch and every
 ``run.ckpt_interval`` steps.
@@ -39,7 +39,7 @@ from bm2cp.engine.experiment import ExperimentConfig, resolved_yaml
 from bm2cp.engine.inference import gather_frames, run_inference
 from bm2cp.engine.rng import gather_rng, restore_rng, seed_everything
 from bm2cp.engine.sampling import ResumableSampler, SeededDataset, ShardSampler
-from bm2cp.engine.schedule import multistep_lr, set_lr
+from bm2cp.engine.schedule import cosine_lr, multistep_lr, set_lr
 from bm2cp.errors import BM2CPError
 
 ComponentFactory = Callable[[ExperimentConfig], Components]
@@ -226,7 +226,7 @@ class _Trainer:
 
     def _train_epoch(self) -> None:
         cfg, state = self.cfg, self.state
-        lr = multistep_lr(cfg.optim.lr, cfg.optim.milestones, cfg.optim.gamma, state.epoch)
+        lr = self._lr(state.epoch, state.epoch_step, 1)
         set_lr(self.optimizer, lr)
         self.train_set.set_epoch(state.epoch)
         if hasattr(self.parts.train_set, "set_epoch"):  # epoch-dependent noise streams of the dataset
@@ -240,6 +240,9 @@ class _Trainer:
         self.model.train()
         try:
             for batch in loader:
+                if cfg.optim.schedule == "cosine":
+                    lr = self._lr(state.epoch, state.epoch_step, steps_in_epoch)
+                    set_lr(self.optimizer, lr)
                 terms = self._step(batch.to(self.device))
                 state.step += 1
                 state.epoch_step += 1
@@ -255,6 +258,14 @@ class _Trainer:
                     self.on_step(state)
         finally:
             bar.close()
+
+    def _lr(self, epoch: int, epoch_step: int, steps_in_epoch: int) -> float:
+        """Rate of the step ``epoch_step`` (of ``steps_in_epoch``) in ``epoch``, from the position alone."""
+        o = self.cfg.optim
+        if o.schedule == "multistep":
+            return multistep_lr(o.lr, o.milestones, o.gamma, epoch)
+        progress = (epoch + epoch_step / max(steps_in_epoch, 1)) / o.epochs
+        return cosine_lr(o.lr, progress=progress, warmup=o.warmup_epochs / o.epochs, min_factor=o.min_lr_factor)
 
     def _step(self, batch) -> dict[str, float]:
         output = self.ddp(batch)

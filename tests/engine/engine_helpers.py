@@ -112,11 +112,11 @@ def tiny_factory(cfg: ExperimentConfig, *, dropout: float = 0.2, n_train: int = 
                       train_set=TinyDataset(n_train, 1), val_set=TinyDataset(n_val, 2), collate=Collator())
 
 
-def tiny_config(**run) -> ExperimentConfig:
+def tiny_config(optim: dict | None = None, **run) -> ExperimentConfig:
     from bm2cp.config import config_from_dict
 
     data = {"name": "tiny", "model": {"name": "tiny"},
-            "optim": {"lr": 0.01, "epochs": 3, "batch_size": 2, "milestones": [2]},
+            "optim": {"lr": 0.01, "epochs": 3, "batch_size": 2, "milestones": [2], **(optim or {})},
             "run": {"progress": False, "tensorboard": False, "log_interval": 1, "device": "cpu", **run}}
     return config_from_dict(ExperimentConfig, data, "<tiny>")
 

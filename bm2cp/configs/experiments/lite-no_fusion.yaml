@@ -25,9 +25,9 @@ model:
 optim:
   lr: 0.002
   weight_decay: 0.0001
-  milestones: [12, 17]
-  gamma: 0.1
-  epochs: 20
+  schedule: cosine         # warm-up + cosine: converges within the fixed CPU budget
+  warmup_epochs: 0.5
+  epochs: 6
   batch_size: 2
   grad_clip: 10.0
 eval:
@@ -37,6 +37,6 @@ run:
   seed: 0
   device: auto
   log_interval: 10
-  val_interval: 1
+  val_interval: 3
   ckpt_interval: 200
   best_metric: ap@0.5
