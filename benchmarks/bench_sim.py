@@ -2,7 +2,8 @@
 
 Each measurement runs in a fresh subprocess (so peak RSS is its own): it builds one scenario, renders
 ``--frames`` frames (the first, which pays for imports and scene set-up, is timed separately), and reports
-agent-frames/s for sensing alone and for sensing + writing the OPV2V files. With ``--workers 2`` it also times
+agent-frames/s for sensing alone and for sensing + writing the OPV2V files, and the process CPU time per
+agent-frame (sensing + writing; less sensitive than wall time to other jobs on the machine). With ``--workers 2`` it also times
 `bm2cp simulate` end to end on two scenarios with two processes (the 2-core case).
 
     .venv/bin/python benchmarks/bench_sim.py [--frames 6] [--presets opv2v-lite opv2v] [--workers 2]
@@ -34,11 +35,11 @@ def _measure(preset: str, frames: int, seed: int) -> dict:
     it = sim.frames()
     first = next(it)
     n_agents = len(first.frame.agents)
-    sense, write, agent_frames = 0.0, 0.0, 0
+    sense, write, agent_frames, cpu = 0.0, 0.0, 0, 0.0
     with tempfile.TemporaryDirectory() as tmp:
         writer = OPV2VWriter(tmp, pcd_encoding=cfg.pcd_encoding)
         while True:
-            t = time.perf_counter()
+            t, c = time.perf_counter(), time.process_time()
             try:
                 sf = next(it)
             except StopIteration:
@@ -46,6 +47,7 @@ def _measure(preset: str, frames: int, seed: int) -> dict:
             t1 = time.perf_counter()
             writer.write_frame(sf.frame)
             t2 = time.perf_counter()
+            cpu += time.process_time() - c
             sense += t1 - t
             write += t2 - t1
             agent_frames += len(sf.frame.agents)
@@ -53,6 +55,7 @@ def _measure(preset: str, frames: int, seed: int) -> dict:
     return {"preset": preset, "agents": n_agents, "agent_frames": agent_frames, "setup_s": round(setup, 2),
             "sense_agent_frames_per_s": round(agent_frames / sense, 2),
             "sense_write_agent_frames_per_s": round(agent_frames / (sense + write), 2),
+            "cpu_s_per_agent_frame": round(cpu / agent_frames, 3),
             "peak_rss_mb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1),
             "camera_rays_per_agent": rays,
             "lidar_rays_per_agent": cfg.lidar.channels * round(360 / cfg.lidar.azimuth_resolution)}
@@ -88,7 +91,8 @@ def main() -> int:
                               "--seed", str(args.seed)], check=True, capture_output=True, text=True)
         r = json.loads(out.stdout.strip().splitlines()[-1])
         print(f"{preset:12s} agents {r['agents']}  sensing {r['sense_agent_frames_per_s']:6.2f} agent-frames/s  "
-              f"sensing+writing {r['sense_write_agent_frames_per_s']:6.2f} /s  peak RSS {r['peak_rss_mb']:.0f} MB  "
+              f"sensing+writing {r['sense_write_agent_frames_per_s']:6.2f} /s  "
+              f"({r['cpu_s_per_agent_frame']:.3f} CPU-s per agent-frame)  peak RSS {r['peak_rss_mb']:.0f} MB  "
               f"(scenario set-up {r['setup_s']} s, {r['camera_rays_per_agent']} camera + "
               f"{r['lidar_rays_per_agent']} LiDAR primary rays per agent)")
         if args.workers > 1:

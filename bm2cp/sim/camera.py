@@ -11,14 +11,14 @@ batch.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from bm2cp.sim.config import CameraConfig, RenderConfig
 from bm2cp.sim.materials import surface_at
 from bm2cp.sim.meshes import dot3, rotate
-from bm2cp.sim.scene import FrameScene, OwnBody
+from bm2cp.sim.scene import FrameScene, OwnBody, box_exit
 from bm2cp.sim.world import StaticWorld
 
 #: OpenCV camera axes (x right, y down, z forward) expressed in a mount frame (x forward, y left, z up).
@@ -64,6 +64,23 @@ class CameraRays:
     dirs: list[np.ndarray]
     z: list[np.ndarray]
     sizes: list[tuple[int, int]]
+    _body_exit: dict = field(default_factory=dict, repr=False, compare=False)
+
+    def body_exit(self, body: OwnBody, cam_to_world: list[np.ndarray]) -> np.ndarray:
+        """(R,) distance along each ray (all cameras concatenated) at which it leaves the carrier's box, 0 for
+        rays that never cross it. The cameras ride on the body, so it is computed once per camera-in-body
+        placement and box size, and reused every frame."""
+        to_body = np.linalg.inv(body.pose)
+        rel = np.stack([to_body @ pose for pose in cam_to_world])
+        key = (np.round(rel, 6).tobytes(), np.round(body.size, 6).tobytes())
+        if key not in self._body_exit:
+            canon = OwnBody(object_id=body.object_id, pose=np.eye(4), size=body.size)
+            dirs = np.concatenate([rotate(d, m[:3, :3]) for d, m in zip(self.dirs, rel)])
+            origins = np.concatenate([np.broadcast_to(m[:3, 3], d.shape) for d, m in zip(self.dirs, rel)])
+            t = box_exit(origins, dirs, canon)
+            t[t > 0] += 1e-3
+            self._body_exit[key] = t.astype(np.float32)
+        return self._body_exit[key]
 
 
 def camera_rays(cams: list[CameraConfig]) -> CameraRays:
@@ -107,19 +124,22 @@ def render_cameras(*, scene: FrameScene, world: StaticWorld, rays: CameraRays, c
     origins_a = np.concatenate([np.broadcast_to(pose[:3, 3], d.shape) for d, pose in zip(rays.dirs, cam_to_world)])
     z_a = np.concatenate(rays.z)
     r = len(dirs_a)
+    # Rays start where they leave the carrier's box: the body is never hit, with no re-cast (scene.cast's
+    # owner mechanism, which the LiDAR uses, costs a second pass here).
+    t0 = rays.body_exit(body, cam_to_world) if body is not None else None
     color = np.empty((r, 3), np.float32)
     depth = np.zeros(r, np.float32)
-    oid = np.full(r, -1, np.int64)
+    oid = np.full(r, -1, np.int32)
     for s0 in range(0, r, CHUNK):
         sl = slice(s0, min(s0 + CHUNK, r))
-        _render_chunk(scene, world, origins_a[sl], dirs_a[sl], z_a[sl], body, sun, cfg, color[sl], depth[sl],
-                      oid[sl])
+        _render_chunk(scene, world, origins_a[sl], dirs_a[sl], z_a[sl], None if t0 is None else t0[sl], sun, cfg,
+                      color[sl], depth[sl], oid[sl])
     img = np.clip(color, 0, 1, out=color)
     np.power(img, 0.909 / 2, out=img)  # gamma 2.2, one pass in place
     img *= 255.0
     if cfg.pixel_noise > 0:
         img += cfg.pixel_noise * rng.standard_normal(img.shape, dtype=np.float32)
-    img = np.clip(img, 0, 255).astype(np.uint8)
+    img = np.clip(img, 0, 255, out=img).astype(np.uint8)
     out, start = [], 0
     for h, w in rays.sizes:
         sl = slice(start, start + h * w)
@@ -130,17 +150,22 @@ def render_cameras(*, scene: FrameScene, world: StaticWorld, rays: CameraRays, c
 
 
 def _render_chunk(scene: FrameScene, world: StaticWorld, origins: np.ndarray, dirs: np.ndarray, z: np.ndarray,
-                  body: OwnBody | None, sun: np.ndarray, cfg: RenderConfig, color: np.ndarray, depth: np.ndarray,
+                  t0: np.ndarray | None, sun: np.ndarray, cfg: RenderConfig, color: np.ndarray, depth: np.ndarray,
                   oid: np.ndarray) -> None:
     """Cast and shade one chunk of camera rays, writing linear colour, depth and object ids in place.
+
+    ``t0`` (R,) float32: distance from the camera at which each ray starts (past the carrier's body), or None.
 
     Shading runs in float32 on the hit rays only, reusing each gathered array and updating in place (the
     gathers and temporaries, not the arithmetic, bound its speed); hit points stay float64 for the textures.
     """
     f32 = np.float32
     sun32 = sun.astype(f32)
-    owner = np.zeros(len(dirs), np.int64) if body is not None else None
-    hits = scene.cast(origins, dirs, owner=owner, bodies=[body] if body is not None else None, drop_own=False)
+    if t0 is None:
+        hits = scene.cast(origins, dirs)
+    else:
+        hits = scene.cast(origins + dirs * t0[:, None], dirs)
+        hits.t += t0
     is_hit = hits.face >= 0
     hit = np.flatnonzero(is_hit)
     if hit.size < len(dirs):
@@ -197,4 +222,4 @@ def _render_chunk(scene: FrameScene, world: StaticWorld, origins: np.ndarray, di
     zd = t32 * z[hit]
     zd[zd > MAX_DEPTH] = 0.0
     depth[hit] = zd
-    oid[hit] = scene.object_id[face]
+    oid[hit] = scene.object_id[face]  # ids are small: int32 halves the per-pixel id traffic

@@ -125,7 +125,7 @@ class FrameScene:
                 for k, body in enumerate(bodies):
                     sel = owner[idx] == k
                     if sel.any():
-                        t_exit[sel] = _box_exit(origins[idx[sel]], dirs[idx[sel]], body)
+                        t_exit[sel] = box_exit(origins[idx[sel]], dirs[idx[sel]], body)
                 start = origins[idx] + dirs[idx].astype(np.float64) * (t_exit + 1e-3)[:, None]
                 f2, t2 = self._first(start, dirs[idx])
                 bad = (f2 >= 0) & (self.object_id[np.maximum(f2, 0)] == own_ids[owner[idx]])
@@ -142,7 +142,7 @@ class FrameScene:
         return np.asarray(res) >= 0
 
 
-def _box_exit(origins: np.ndarray, dirs: np.ndarray, body: OwnBody) -> np.ndarray:
+def box_exit(origins: np.ndarray, dirs: np.ndarray, body: OwnBody) -> np.ndarray:
     """Distance at which rays leave the body's box (slab method in the body frame); 0 if never inside."""
     inv = np.linalg.inv(body.pose)
     o = M.rotate(origins, inv[:3, :3]) + inv[:3, 3]

@@ -94,7 +94,7 @@ def test_presets_load_with_their_sensor_settings():
     assert full.lidar.channels == 64 and len(full.cameras) == 4
     assert (full.cameras[0].width, full.cameras[0].height, full.cameras[0].focal) == (800, 600, 335.64)
     lite = load_sim_config("opv2v-lite")
-    assert lite.lidar.channels == 32 and lite.cameras[0].width == 400
+    assert lite.lidar.channels == 32 and lite.cameras[0].width == 256
     # Same horizontal field of view as the full rig.
     assert abs(lite.cameras[0].width / lite.cameras[0].focal - 800 / 335.64) < 1e-3
     dair = load_sim_config("dair")
