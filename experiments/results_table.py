@@ -1,0 +1,35 @@
+"""One markdown table from `bm2cp eval` result files: AP@0.3/0.5/0.7 (percent), paper's log2 volume, bytes.
+
+    .venv/bin/python experiments/results_table.py no_fusion=runs/lite/results/no_fusion.yaml \
+        bm2cp=runs/lite/results/bm2cp.yaml ...
+
+Each argument is LABEL=FILE. The volume is the paper's Comm: log2 of the feature values a frame's
+collaborators send to the ego (0 when nothing is sent).
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import yaml
+
+
+def main(argv: list[str]) -> int:
+    if not argv or any("=" not in a for a in argv):
+        print(__doc__)
+        return 2
+    print("| method | AP@0.3 | AP@0.5 | AP@0.7 | log2 volume | KiB / frame |\n|---|---|---|---|---|---|")
+    for arg in argv:
+        label, path = arg.split("=", 1)
+        r = yaml.safe_load(Path(path).read_text())
+        ap, comm = r["ap"], r.get("communication") or {}
+        log2 = comm.get("log2_value_elements") or 0.0
+        kib = (comm.get("mean_bytes") or 0.0) / 1024
+        print(f"| {label} | {100 * ap['0.3']:.2f} | {100 * ap['0.5']:.2f} | {100 * ap['0.7']:.2f} "
+              f"| {log2:.2f} | {kib:.1f} |")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1:]))
