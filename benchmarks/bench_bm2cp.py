@@ -4,7 +4,7 @@
     .venv/bin/python benchmarks/bench_bm2cp.py --frames 20 --threads 2 --variant bm2cp_depth_ego
 
 The frame: one sample of 3 agents 8 m apart, each with a 32-beam ring LiDAR (~28.8k points: ground returns plus
-walls at 15-45 m) and the OPV2V-lite 4-camera rig (400 x 300 images, focal 167.8) collated to 128 x 256 with the
+walls at 15-45 m) and the OPV2V-lite 4-camera rig (256 x 192 images, focal 107.4) collated to 128 x 256 with the
 intrinsics rescaled. Eval mode, no gradient, after 2 warm-up frames. Prints the median / p90 latency of a whole
 frame (every agent's encoders + fusion + ego head + decoding), the median time of each stage, and the size of
 every message of the frame by kind (depth messages run between all agents; BEV messages from collaborators to
@@ -44,7 +44,7 @@ def ring_lidar(rng: np.random.Generator) -> np.ndarray:
 
 
 def camera_views(rng: np.random.Generator) -> list[CameraView]:
-    k = np.array([[167.82, 0.0, 199.5], [0.0, 167.82, 149.5], [0.0, 0.0, 1.0]])
+    k = np.array([[107.40, 0.0, 127.5], [0.0, 107.40, 95.5], [0.0, 0.0, 1.0]])
     axes = np.array([[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])  # OpenCV -> LiDAR for yaw 0
     views = []
     for i, (x, y, z, yaw) in enumerate(CAMERAS):
@@ -52,7 +52,7 @@ def camera_views(rng: np.random.Generator) -> list[CameraView]:
         t = np.eye(4)
         t[:3, :3] = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]) @ axes
         t[:3, 3] = [x, y, z - 1.9]
-        views.append(CameraView(name=f"camera{i}", image=rng.integers(0, 255, (300, 400, 3), dtype=np.uint8),
+        views.append(CameraView(name=f"camera{i}", image=rng.integers(0, 255, (192, 256, 3), dtype=np.uint8),
                                 intrinsic=k, cam_to_lidar=t))
     return views
 
