@@ -1,46 +1,53 @@
 #!/usr/bin/env bash
 # Reproduces the lite comparison table of the README: simulate the synthetic opv2v-lite data, train every method
-# with the same schedule on one CPU thread each (two lanes in parallel on a 2-core machine), evaluate on the test
-# split, then BM2CP's missing-sensor rows and the localization-noise rows.
+# with the packaged lite schedule (6 epochs, warm-up + cosine) on one CPU thread each (two lanes in parallel on
+# a 2-core machine), evaluate on the test split, then BM2CP's missing-sensor rows, the localization-noise rows
+# (with and without pose correction) and Where2comm's threshold sweep (operating point chosen on validation).
 #
-#   experiments/lite_comparison.sh [DATA_DIR] [RUNS_DIR] [EPOCHS] [MILESTONES]
+#   experiments/lite_comparison.sh [DATA_DIR] [RUNS_DIR] [KEY=VALUE ...]
 #
-# Defaults: data/opv2v-lite runs/lite 2 "[]" (the README's short schedule); the no_fusion plateau run used
-# EPOCHS=16 MILESTONES="[12]". Every step resumes: rerun the script after an interruption.
+# Defaults: data/opv2v-lite runs/lite. KEY=VALUE overrides go to every `bm2cp train`; the README's table used
+# optim.epochs=3. Late fusion is the no_fusion detector with boxes sent (`--fusion late`). Every step resumes:
+# rerun the script after an interruption.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 DATA=${1:-data/opv2v-lite}
 RUNS=${2:-runs/lite}
-EPOCHS=${3:-2}
-MILESTONES=${4:-[]}
+shift $(( $# < 2 ? $# : 2 ))
+TRAIN_OVERRIDES=("$@")
 BM2CP=${BM2CP:-.venv/bin/bm2cp}
 export OMP_NUM_THREADS=1 MKL_NUM_THREADS=1
-mkdir -p "$RUNS/results/table2" "$RUNS/results/noise"
+mkdir -p "$RUNS/results/table2" "$RUNS/results/noise" "$RUNS/results/depth_eval"
 
-$BM2CP simulate --preset opv2v-lite --out "$DATA" --scenarios train=12,validate=3,test=4 --frames 40 --seed 2023
+$BM2CP simulate --preset opv2v-lite --out "$DATA" --scenarios train=12,validate=3,test=4 --frames 40 --seed 2023 \
+  --workers 2
 
 lane() {
   for m in "$@"; do
-    $BM2CP train "lite-$m" "data.root=$DATA" "optim.epochs=$EPOCHS" "optim.milestones=$MILESTONES" \
-      "run.val_interval=$EPOCHS" run.progress=false --out "$RUNS/$m" --resume > "$RUNS/$m.train.log" 2>&1
+    $BM2CP train "lite-$m" "data.root=$DATA" data.num_workers=0 run.progress=false ${TRAIN_OVERRIDES[@]+"${TRAIN_OVERRIDES[@]}"} \
+      --out "$RUNS/$m" --resume > "$RUNS/$m.train.log" 2>&1
     $BM2CP eval "$RUNS/$m" --split test --out "$RUNS/results/$m.yaml" > "$RUNS/$m.eval.log" 2>&1
   done
 }
-lane bm2cp no_fusion early late &
+lane bm2cp no_fusion early &
 lane attention where2comm max &
 wait
+$BM2CP eval "$RUNS/no_fusion" --split test --fusion late --out "$RUNS/results/late.yaml" > /dev/null
 
 for s in ego=camera,nearby=lidar ego=camera,nearby=both ego=lidar,nearby=lidar ego=lidar,nearby=both \
          ego=both,nearby=camera ego=both,nearby=lidar; do
   $BM2CP eval "$RUNS/bm2cp" --split test --sensors "$s" --out "$RUNS/results/table2/$s.yaml" > /dev/null
 done
+for d in none ego; do  # cooperative depth switched off at evaluation time (the trained model uses all)
+  $BM2CP eval "$RUNS/bm2cp" --split test "model.params.camera.depth_mode=$d" --out "$RUNS/results/depth_eval/$d.yaml" > /dev/null
+done
 for n in 0.2 0.4 0.6; do
   for m in bm2cp attention where2comm; do
     $BM2CP eval "$RUNS/$m" --split test --noise-std "$n" --out "$RUNS/results/noise/$m-$n.yaml" > /dev/null
   done
+  $BM2CP eval "$RUNS/bm2cp" --split test --noise-std "$n" --pose-correction \
+    --out "$RUNS/results/noise/bm2cp_robust-$n.yaml" > /dev/null
 done
-for t in 0.03 0.04 0.05; do
-  $BM2CP eval "$RUNS/where2comm" --split test "model.params.comm.threshold=$t" \
-    --out "$RUNS/results/where2comm-thr$t.yaml" > /dev/null
-done
+"$(dirname "$BM2CP")/python" experiments/comm_sweep.py "$RUNS/where2comm" "data.root=$DATA" \
+  --out "$RUNS/results/where2comm_sweep" --values 0.01 0.02 0.03 0.04 0.05 0.1 0.2 0.3 | tee "$RUNS/results/where2comm_sweep.md"
 echo "results in $RUNS/results"

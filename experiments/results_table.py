@@ -21,7 +21,10 @@ def main(argv: list[str]) -> int:
         return 2
     print("| method | AP@0.3 | AP@0.5 | AP@0.7 | log2 volume | KiB / frame |\n|---|---|---|---|---|---|")
     for arg in argv:
-        label, path = arg.split("=", 1)
+        label, path = arg.split("=", 1)  # labels cannot hold "=", paths can
+        if not Path(path).is_file():
+            print(f"results_table: {path}: no such result file (argument {arg!r})", file=sys.stderr)
+            return 2
         r = yaml.safe_load(Path(path).read_text())
         ap, comm = r["ap"], r.get("communication") or {}
         log2 = comm.get("log2_value_elements") or 0.0
