@@ -6,6 +6,7 @@ the checkpoint, changed by the flags below and by KEY=VALUE overrides (e.g. data
 
     bm2cp eval runs/bm2cp                                   # test split, the trained setting
     bm2cp eval runs/bm2cp --noise-std 0.4 --out noise-0.4.yaml
+    bm2cp eval runs/bm2cp --noise-std 0.4 --pose-correction # BM2CP-robust: poses corrected first
     bm2cp eval runs/bm2cp --sensors ego=camera,nearby=lidar # missing-sensor table row
     bm2cp eval runs/bm2cp --fusion no_fusion --viz 5 --save-predictions preds.npz
 
@@ -55,6 +56,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--fusion", default=None, metavar="NAME",
                         help="evaluate with another collaboration strategy: no_fusion, late, early (LiDAR-only "
                         "models), max (intermediate-fusion models)")
+    parser.add_argument("--pose-correction", action="store_true",
+                        help="BM2CP-robust: correct the shared poses with an agent-object pose graph on each "
+                        "agent's own detections before collaborating (any collaborating model; training-free)")
+    parser.add_argument("--pose-boxes", choices=("lidar", "all"), default="lidar",
+                        help="with --pose-correction: each agent's own boxes come from its LiDAR alone (default, "
+                        "the paper's; a camera model's missing-camera path) or from all its own sensors")
     parser.add_argument("--noise-std", type=_non_negative, default=None, metavar="M",
                         help="localization noise std on collaborators: M metres on x, y and M degrees on yaw")
     parser.add_argument("--sensors", default=None, metavar="SETTING",
@@ -75,6 +82,8 @@ def _tagged_name(split: str, args: argparse.Namespace) -> str:
     tags = [split]
     if args.fusion:
         tags.append(f"fusion-{args.fusion}")
+    if args.pose_correction:
+        tags.append("pose-corrected" if args.pose_boxes == "lidar" else f"pose-corrected-{args.pose_boxes}")
     if args.noise_std is not None:
         tags.append(f"noise-{args.noise_std:g}")
     if args.sensors:
@@ -92,11 +101,14 @@ def run(args: argparse.Namespace) -> int:
     for item in args.overrides:
         if "=" not in item:
             raise ConfigError(f"argument {item!r}: expected KEY=VALUE (did you mean a flag?)")
+    if args.pose_boxes != "lidar" and not args.pose_correction:
+        raise ConfigError(f"--pose-boxes {args.pose_boxes}: only meaningful with --pose-correction")
     if args.viz < 0:
         raise ConfigError(f"--viz {args.viz}: must be >= 0")
     if args.out is not None and args.out.suffix.lower() not in (".yaml", ".yml", ".json"):
         raise ConfigError(f"--out {args.out}: use a .yaml, .yml or .json file name")
     request = EvalRequest(path=args.path, overrides=list(args.overrides), split=args.split, fusion=args.fusion,
+                          pose_correction=args.pose_correction, pose_boxes=args.pose_boxes,
                           noise_std=args.noise_std, sensors=args.sensors, max_agents=args.max_agents,
                           global_sort=not args.per_frame_order, batch_size=args.batch_size, device=args.device,
                           viz=args.viz, save_predictions=args.save_predictions, out=args.out,

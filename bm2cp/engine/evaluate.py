@@ -1,6 +1,7 @@
 """Evaluate a checkpoint: rebuild the model from the config stored in it, apply the evaluation settings
-(split, collaboration switch, localization noise, sensors, max agents, AP ranking), run inference (sharded
-over ranks under ``torchrun``), score, and write the result file, the predictions file and BEV pictures.
+(split, collaboration switch, pose correction, localization noise, sensors, max agents, AP ranking), run
+inference (sharded over ranks under ``torchrun``), score, and write the result file, the predictions file and
+BEV pictures.
 """
 
 from __future__ import annotations
@@ -34,6 +35,8 @@ class EvalRequest:
     overrides: list[str] = field(default_factory=list)
     split: str | None = None
     fusion: str | None = None
+    pose_correction: bool = False  # BM2CP-robust: correct the shared poses first (bm2cp.models.robust)
+    pose_boxes: str = "lidar"  # the sensors of each agent's own boxes for the correction: "lidar" or "all"
     noise_std: float | None = None
     sensors: str | None = None
     max_agents: int | None = None
@@ -98,6 +101,15 @@ def evaluate_checkpoint(
         strategy = current_strategy(model)
         if req.fusion is not None:
             strategy = switch_fusion(model, req.fusion, model_name=cfg.model.name)
+        if req.pose_correction:
+            from bm2cp.models.robust import LocalBoxesConfig, PoseCorrectionConfig, pose_corrected
+
+            try:
+                boxes = LocalBoxesConfig(sensors=req.pose_boxes)
+            except ValueError as exc:
+                raise ConfigError(f"--pose-boxes: {exc}") from None
+            model = pose_corrected(model, model_name=cfg.model.name, config=PoseCorrectionConfig(boxes=boxes))
+            strategy = f"{strategy} + pose-corrected ({req.pose_boxes} boxes)"
         model.to(device)
         dataset = build_dataset(cfg, split, training=False, modalities=builders.model_modalities(model))
         if len(dataset) == 0:
@@ -121,9 +133,13 @@ def evaluate_checkpoint(
         "checkpoint_step": int(metadata.get("step", 0)),
         "dataset": str(cfg.data.dataset_root.resolve()), "split": split, "collaboration": strategy,
         "noise_xy_std": coop.noise_xy_std, "noise_yaw_std_deg": coop.noise_yaw_std, "sensors": str(coop.sensor_setting),
-        "max_agents": coop.max_agents, "comm_range": coop.comm_range,
+        "max_agents": coop.max_agents, "comm_range": coop.comm_range, "pose_correction": bool(req.pose_correction),
     }
+    if req.pose_correction:
+        setting["pose_boxes"] = req.pose_boxes
     result = {**setting, **scores.to_dict()}
+    if req.pose_correction and info.world_size == 1:  # diagnostic vs clean poses, this process's frames only
+        result["pose_errors"] = model.summary()
     base = run_dir / "eval" if run_dir is not None else weights.parent / "eval"
     stem = req.name(split) if req.name is not None else split
     out = req.out if req.out is not None else base / f"{stem}.yaml"
@@ -147,5 +163,10 @@ def evaluate_checkpoint(
     table = format_table(scores.result, title=f"{cfg.model.name} on {split} ({strategy}) -- {weights}")
     if scores.mean_value_elements is not None and scores.result.comm_frames:
         table += f"\nfeature values only: mean {scores.mean_value_elements:.1f}/frame"
+    errors = result.get("pose_errors") or {}
+    if errors:
+        table += (f"\npose error of {errors['collaborators']} collaborators vs clean poses: "
+                  f"xy {errors['xy_error_before_m']:.3f} -> {errors['xy_error_after_m']:.3f} m, "
+                  f"yaw {errors['yaw_error_before_deg']:.3f} -> {errors['yaw_error_after_deg']:.3f} deg")
     return EvalReport(scores=scores, result=result, table=table, result_path=out,
                       predictions_path=req.save_predictions, pictures=pictures)

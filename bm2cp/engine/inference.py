@@ -32,7 +32,8 @@ class FrameResult:
         num_elements: numbers transmitted for this ego's result (values + indices of every message of the
             sample, any kind and direction: BM2CP's depth shares between collaborators included).
         num_value_elements: the paper's ``|F_{j->i}|_0``: values of the perception payload the ego received
-            (``receiver == 0``, kinds "bev" / "points" / "boxes"; depth shares are counted in the totals only).
+            (``receiver == 0``, kinds "bev" / "points" / "boxes"; depth shares and pose-correction boxes are
+            counted in the totals only).
         num_bytes: bytes of every message of the sample (values + indices at their dtypes).
         num_messages: messages of the sample.
     """
@@ -56,8 +57,9 @@ def _to_numpy(t: torch.Tensor, cols: int | None = None) -> np.ndarray:
 
 
 def _is_paper_payload(message) -> bool:
-    """What the paper's Comm column counts: perception payload received by the ego, not depth shares."""
-    return message.receiver == 0 and message.kind != "depth"
+    """What the paper's Comm column counts: perception payload received by the ego, not depth shares nor the
+    boxes sent for pose correction."""
+    return message.receiver == 0 and message.kind not in ("depth", "pose")
 
 
 @torch.no_grad()

@@ -10,4 +10,6 @@
   losses, anchor head), ``comm/`` (messages, dense, Where2comm, receive, raw/box exchange), ``fusion/``
   (warp, max, concat, attention), and the BM2CP parts (``camera/``, ``depth/``, ``fusion/modal*``,
   ``comm/preference*``, ``bm2cp_*``).
+- :mod:`bm2cp.models.robust`: BM2CP-robust, the training-free pose correction (local boxes, agent-object pose
+  graph, corrected batch) behind ``bm2cp eval --pose-correction``.
 """

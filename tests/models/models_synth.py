@@ -88,3 +88,19 @@ def make_batch(samples: list[tuple[list, torch.Tensor, torch.Tensor]]) -> Batch:
         has_camera=torch.zeros(len(points), dtype=torch.bool),
         gt_boxes=[s[2] for s in samples],
     )
+
+
+def add_front_cameras(batch: Batch, *, height: int = 32, width: int = 48, seed: int = 0) -> Batch:
+    """``batch`` with one random-image front camera per agent, 1.5 m above its LiDAR (in place; returned)."""
+    from bm2cp.data.sample import CameraBatch
+
+    a = len(batch.points)
+    k = torch.tensor([[24.0, 0.0, (width - 1) / 2], [0.0, 24.0, (height - 1) / 2], [0.0, 0.0, 1.0]])
+    c2l = torch.eye(4).repeat(a, 1, 1, 1)
+    c2l[:, 0, :3, :3] = torch.tensor([[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])  # OpenCV -> LiDAR axes
+    c2l[:, 0, 2, 3] = 1.5
+    images = torch.randn(a, 1, 3, height, width, generator=torch.Generator().manual_seed(seed))
+    batch.cameras = CameraBatch(images=images, intrinsics=k.expand(a, 1, 3, 3).clone(), cam_to_lidar=c2l,
+                                valid=torch.ones(a, 1, dtype=torch.bool))
+    batch.has_camera = torch.ones(a, dtype=torch.bool)
+    return batch

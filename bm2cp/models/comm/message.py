@@ -13,7 +13,7 @@ from typing import Literal, Sequence
 
 import torch
 
-MessageKind = Literal["bev", "points", "boxes", "depth"]
+MessageKind = Literal["bev", "points", "boxes", "depth", "pose"]
 
 
 @dataclass
@@ -21,11 +21,13 @@ class Message:
     """One transmission from ``sender`` to ``receiver`` (agent indices within their sample, 0 = ego).
 
     Attributes:
-        kind: ``"bev"``, ``"points"``, ``"boxes"`` or ``"depth"``.
+        kind: ``"bev"``, ``"points"``, ``"boxes"``, ``"depth"`` or ``"pose"``.
         values: the payload, in the *sender's* frame:
             bev dense (C, ny, nx) or bev sparse (K, C) cell features (with ``indices``);
             points (N, 4) ``x, y, z, intensity``; boxes (K, 8) ``(x, y, z, l, w, h, yaw, score)``;
-            depth: (K, ...) values defined by the producer (with ``indices`` when sparse).
+            depth: (K, ...) values defined by the producer (with ``indices`` when sparse);
+            pose: (K, 6) ``(x, y, yaw, var_x, var_y, var_yaw)`` local boxes for pose correction
+            (:mod:`bm2cp.models.robust`).
         indices: optional (K,) int64 flat indices of sparse values (bev: ``iy * nx + ix`` on the sender grid).
         shape: the dense shape the sparse values scatter into (bev: ``(C, ny, nx)``); ``()`` when dense.
         transform: optional (4, 4) float32 sender -> receiver LiDAR transform from the shared poses.

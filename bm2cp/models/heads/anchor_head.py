@@ -134,16 +134,16 @@ class AnchorHead(DetectionHead):
         return LossOutput(total=total, terms=terms)
 
     @torch.no_grad()
-    def decode(self, out: HeadOutput) -> list[Detections]:
+    def decode_candidates(self, out: HeadOutput) -> list[tuple[torch.Tensor, torch.Tensor]]:
+        """Per map, the pre-NMS candidates: (L, 7) decoded boxes (direction-corrected yaw in [-pi, pi)) and
+        (L,) scores of the anchors scoring above ``score_threshold`` (at most ``pre_nms_max``)."""
         cls, reg, dirl = self._flat(out)
-        x0, y0, _, x1, y1, _ = out.grid.pc_range
-        dets = []
+        cands = []
         for i in range(cls.shape[0]):
             scores = torch.sigmoid(cls[i])
             idx = torch.nonzero(scores > self.score_threshold).reshape(-1)
             if idx.numel() > self.pre_nms_max:
                 idx = idx[torch.topk(scores[idx], self.pre_nms_max).indices]
-            s = scores[idx]
             boxes = decode_boxes(reg[i, idx], self.anchors[idx])
             if dirl is not None and idx.numel():
                 label = torch.argmax(dirl[i, idx], dim=-1).to(boxes.dtype)
@@ -151,6 +151,14 @@ class AnchorHead(DetectionHead):
                 boxes[:, 6] = yaw
             if idx.numel():
                 boxes[:, 6] = limit_period(boxes[:, 6], 0.5, 2 * math.pi)
+            cands.append((boxes, scores[idx]))
+        return cands
+
+    @torch.no_grad()
+    def decode(self, out: HeadOutput) -> list[Detections]:
+        x0, y0, _, x1, y1, _ = out.grid.pc_range
+        dets = []
+        for boxes, s in self.decode_candidates(out):
             keep = rotated_nms(boxes, s, self.nms_iou, max_out=self.max_detections)
             boxes, s = boxes[keep], s[keep]
             inside = (boxes[:, 0] >= x0) & (boxes[:, 0] < x1) & (boxes[:, 1] >= y0) & (boxes[:, 1] < y1)
