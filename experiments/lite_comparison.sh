@@ -42,12 +42,19 @@ for d in none ego; do  # cooperative depth switched off at evaluation time (the 
   $BM2CP eval "$RUNS/bm2cp" --split test "model.params.camera.depth_mode=$d" --out "$RUNS/results/depth_eval/$d.yaml" > /dev/null
 done
 for n in 0.2 0.4 0.6; do
-  for m in bm2cp attention where2comm; do
+  for m in bm2cp attention; do
     $BM2CP eval "$RUNS/$m" --split test --noise-std "$n" --out "$RUNS/results/noise/$m-$n.yaml" > /dev/null
   done
+  # where2comm at the operating point the sweep below chose on validation in the 2026-12-16 run
+  $BM2CP eval "$RUNS/where2comm" --split test --noise-std "$n" model.params.comm.threshold=0.03 \
+    --out "$RUNS/results/noise/where2comm-0.03-$n.yaml" > /dev/null
   $BM2CP eval "$RUNS/bm2cp" --split test --noise-std "$n" --pose-correction \
     --out "$RUNS/results/noise/bm2cp_robust-$n.yaml" > /dev/null
 done
+$BM2CP eval "$RUNS/bm2cp" --split test --noise-std 0.6 --pose-correction --pose-boxes all \
+  --out "$RUNS/results/noise/bm2cp_robust_all-0.6.yaml" > /dev/null
+$BM2CP eval "$RUNS/attention" --split test --noise-std 0.6 --pose-correction \
+  --out "$RUNS/results/noise/attention_robust-0.6.yaml" > /dev/null
 "$(dirname "$BM2CP")/python" experiments/comm_sweep.py "$RUNS/where2comm" "data.root=$DATA" \
   --out "$RUNS/results/where2comm_sweep" --values 0.01 0.02 0.03 0.04 0.05 0.1 0.2 0.3 | tee "$RUNS/results/where2comm_sweep.md"
 echo "results in $RUNS/results"
