@@ -26,6 +26,7 @@ from torch import nn
 
 from bm2cp.data.sample import Batch
 from bm2cp.errors import ConfigError
+from bm2cp.geometry.boxes import limit_period
 from bm2cp.models.comm.message import Message
 from bm2cp.models.parts import ModelOutput, sample_offsets
 from bm2cp.models.robust.local_boxes import LocalBoxes, LocalBoxesConfig, detect_local
@@ -34,7 +35,6 @@ from bm2cp.models.robust.pose_graph import (
     PoseGraphResult,
     se2_from_matrix,
     solve_pose_graph,
-    wrap_angle,
 )
 
 
@@ -100,7 +100,7 @@ def correct_batch(model: nn.Module, batch: Batch, *, config: PoseCorrectionConfi
 def pose_errors(to_ego: np.ndarray, clean: np.ndarray) -> np.ndarray:
     """(A, 2) planar translation error (m) and absolute yaw error (rad) of (A, 4, 4) transforms vs clean ones."""
     d = se2_from_matrix(to_ego) - se2_from_matrix(clean)
-    return np.stack([np.hypot(d[:, 0], d[:, 1]), np.abs(wrap_angle(d[:, 2]))], 1)
+    return np.stack([np.hypot(d[:, 0], d[:, 1]), np.abs(limit_period(d[:, 2]))], 1)
 
 
 class PoseCorrectedDetector(nn.Module):

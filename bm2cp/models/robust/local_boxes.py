@@ -30,10 +30,11 @@ import torch
 from torch import nn
 
 from bm2cp.data.sample import Batch
+from bm2cp.geometry.boxes import limit_period
 from bm2cp.geometry.iou import bev_iou
 from bm2cp.geometry.nms import rotated_nms
 from bm2cp.models.detector import select_agents
-from bm2cp.models.robust.pose_graph import AgentBoxes, wrap_angle
+from bm2cp.models.robust.pose_graph import AgentBoxes
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -129,7 +130,7 @@ def cluster_variances(boxes: np.ndarray, scores: np.ndarray, keep: np.ndarray, o
     if members.any():
         o, w = owner[members], scores[members]
         d = boxes[members][:, [0, 1, 6]] - boxes[keep][o][:, [0, 1, 6]]
-        d[:, 2] = wrap_angle(d[:, 2], math.pi)  # half-turn symmetric: a flipped direction bin is no spread
+        d[:, 2] = limit_period(d[:, 2], period=math.pi)  # half-turn symmetric: a flipped direction bin is no spread
         sw = np.bincount(o, w, k)
         mean = np.stack([np.bincount(o, w * d[:, c], k) for c in range(3)], 1) / sw[:, None]
         var = np.stack([np.bincount(o, w * (d[:, c] - mean[o, c]) ** 2, k) for c in range(3)], 1) / sw[:, None]

@@ -33,6 +33,7 @@ from typing import Sequence
 import numpy as np
 from scipy.optimize import least_squares
 
+from bm2cp.geometry.boxes import limit_period
 from bm2cp.models.robust.association import associate, select_edges
 
 LOSSES = ("linear", "soft_l1", "huber", "cauchy", "arctan")
@@ -121,11 +122,6 @@ class PoseGraphResult:
     cost: float = 0.0
 
 
-def wrap_angle(a: np.ndarray, period: float = 2 * math.pi) -> np.ndarray:
-    """Angles wrapped to ``[-period / 2, period / 2)``."""
-    return a - np.floor(a / period + 0.5) * period
-
-
 def se2_from_matrix(t: np.ndarray) -> np.ndarray:
     """(A, 4, 4) transforms -> (A, 3) ``(x, y, yaw)`` of their ground-plane projection."""
     t = np.asarray(t, np.float64)
@@ -154,7 +150,7 @@ def compose(xi: np.ndarray, local: np.ndarray) -> np.ndarray:
     c, s = np.cos(xi[:, 2]), np.sin(xi[:, 2])
     x = xi[:, 0] + c * local[:, 0] - s * local[:, 1]
     y = xi[:, 1] + s * local[:, 0] + c * local[:, 1]
-    return np.stack([x, y, wrap_angle(xi[:, 2] + local[:, 2])], axis=1)
+    return np.stack([x, y, limit_period(xi[:, 2] + local[:, 2])], axis=1)
 
 
 def _optimise(shared: np.ndarray, start: np.ndarray, free: np.ndarray, agent: np.ndarray, obj: np.ndarray,
@@ -190,9 +186,10 @@ def _optimise(shared: np.ndarray, start: np.ndarray, free: np.ndarray, agent: np
 
     def residuals(v: np.ndarray) -> np.ndarray:
         poses, p, o, _, _, lx, ly = terms(v)
-        r = np.stack([lx - z[:, 0], ly - z[:, 1], wrap_angle(o[:, 2] - p[:, 2] - z[:, 2], math.pi)], 1) * w
+        half_turn = limit_period(o[:, 2] - p[:, 2] - z[:, 2], period=math.pi)
+        r = np.stack([lx - z[:, 0], ly - z[:, 1], half_turn], 1) * w
         d = poses[free_idx] - shared[free_idx]
-        d[:, 2] = wrap_angle(d[:, 2])
+        d[:, 2] = limit_period(d[:, 2])
         return np.concatenate([r.reshape(-1), (d * prior_w).reshape(-1)])
 
     def jacobian(v: np.ndarray) -> np.ndarray:
@@ -214,7 +211,7 @@ def _optimise(shared: np.ndarray, start: np.ndarray, free: np.ndarray, agent: np
     sol = least_squares(residuals, x0, jac=jacobian, method="trf", tr_solver="exact", loss=config.loss,
                         f_scale=config.loss_scale, max_nfev=config.max_evaluations)
     poses = terms(sol.x)[0]
-    poses[:, 2] = wrap_angle(poses[:, 2])
+    poses[:, 2] = limit_period(poses[:, 2])
     return poses, float(sol.cost)
 
 
