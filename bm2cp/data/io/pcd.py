@@ -1,8 +1,4 @@
-"""Robust readers and atomic writers of the files the datasets are made of: PCD, PNG/JPG, depth PNG, YAML, JSON.
-
-Every reader raises :class:`~bm2cp.errors.DataFormatError` naming the file and the problem (missing, truncated,
-garbage, wrong shape, non-finite); every writer writes to a temporary file in the target folder and renames
-it, so a crash never leaves a half-written file under the final name and an existing file is never lost.
+"""PCD point clouds: a header parser and reader in numpy (no PCD library) and an atomic writer.
 
 PCD (``read_pcd``): header parsed and validated here in numpy (no PCD library); ``DATA ascii`` and
 ``DATA binary`` are read; ``binary_compressed`` (LZF) is rejected with a clear error, because LZF
@@ -19,18 +15,11 @@ Points with a NaN or infinite coordinate or intensity are dropped.
 
 from __future__ import annotations
 
-import io
-import json
-import os
-import re
-import tempfile
 from pathlib import Path
-from typing import Any
 
 import numpy as np
-import yaml
-from PIL import Image, UnidentifiedImageError
 
+from bm2cp.data.io.files import atomic_write_bytes, read_bytes
 from bm2cp.errors import DataFormatError
 
 _PCD_KEYS = ("VERSION", "FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA")
@@ -41,36 +30,6 @@ _MAX_HEADER_BYTES = 1 << 16
 EGO_CAR_BOX = (-1.95, 2.95, -1.1, 1.1)
 
 
-# --------------------------------------------------------------------------------------------- atomic writes
-def atomic_write_bytes(path: str | Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` through a temporary file in the same folder and an atomic rename."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
-
-
-def _read_bytes(path: Path) -> bytes:
-    try:
-        return path.read_bytes()
-    except FileNotFoundError:
-        raise DataFormatError(path, "file not found") from None
-    except IsADirectoryError:
-        raise DataFormatError(path, "is a folder, expected a file") from None
-    except OSError as exc:
-        raise DataFormatError(path, f"cannot read: {exc.strerror or exc}") from None
-
-
-# ------------------------------------------------------------------------------------------------------ PCD
 def normalise_intensity(values: np.ndarray) -> np.ndarray:
     """Map raw LiDAR intensities to [0, 1].
 
@@ -211,7 +170,7 @@ def read_pcd(path: str | Path) -> np.ndarray:
     Non-finite points are dropped. Raises DataFormatError on a missing, garbage, truncated or inconsistent file.
     """
     path = Path(path)
-    raw = _read_bytes(path)
+    raw = read_bytes(path)
     header, offset = _parse_pcd_header(path, raw)
     dtype, points, encoding = _pcd_layout(path, header)
     body = raw[offset:]
@@ -272,193 +231,3 @@ def write_pcd(path: str | Path, points: np.ndarray, *, encoding: str = "ascii",
         body = (("%.9g %.9g %.9g %.9g\n" * n) % tuple(flat)).encode("ascii")
     atomic_write_bytes(path, header.encode("ascii") + body)
 
-
-# --------------------------------------------------------------------------------------------------- images
-def _open_image(path: Path) -> Image.Image:
-    data = _read_bytes(path)
-    try:
-        img = Image.open(io.BytesIO(data))
-        img.load()  # decode now: a truncated or corrupt file fails here, not later in a worker
-        return img
-    except (UnidentifiedImageError, OSError, SyntaxError, ValueError, Image.DecompressionBombError) as exc:
-        raise DataFormatError(path, f"corrupt or truncated image: {exc}") from None
-
-
-def read_image(path: str | Path) -> np.ndarray:
-    """Read a PNG/JPG -> (H, W, 3) uint8 RGB (greyscale and RGBA are converted)."""
-    path = Path(path)
-    img = _open_image(path)
-    return np.asarray(img.convert("RGB"), dtype=np.uint8).copy()
-
-
-def _encode_image(path: Path, img: Image.Image) -> bytes:
-    fmt = {".png": "PNG", ".jpg": "JPEG", ".jpeg": "JPEG"}.get(path.suffix.lower())
-    if fmt is None:
-        raise ValueError(f"{path}: image files must end in .png, .jpg or .jpeg")
-    buf = io.BytesIO()
-    img.save(buf, format=fmt, **({"quality": 95} if fmt == "JPEG" else {"compress_level": 1}))
-    return buf.getvalue()
-
-
-def write_image(path: str | Path, image: np.ndarray) -> None:
-    """Write an (H, W, 3) uint8 RGB image as PNG or JPG (by suffix), atomically."""
-    path = Path(path)
-    arr = np.asarray(image)
-    if arr.ndim != 3 or arr.shape[2] != 3 or arr.dtype != np.uint8:
-        raise ValueError(f"write_image needs (H, W, 3) uint8, got {arr.shape} {arr.dtype}")
-    atomic_write_bytes(path, _encode_image(path, Image.fromarray(arr, mode="RGB")))
-
-
-#: Depth PNG scale: uint16 value = metres * 256 (KITTI depth convention), so the range is [0, 255.996] m.
-DEPTH_SCALE = 256.0
-
-
-def read_depth_png(path: str | Path) -> np.ndarray:
-    """Read a 16-bit depth PNG -> (H, W) float32 metres (value / 256; 0 = no surface)."""
-    path = Path(path)
-    img = _open_image(path)
-    if img.mode not in ("I;16", "I;16B", "I;16L", "I"):
-        raise DataFormatError(path, f"depth PNG must be 16-bit greyscale, got mode {img.mode}")
-    arr = np.asarray(img).astype(np.float32)
-    if arr.ndim != 2:
-        raise DataFormatError(path, f"depth PNG must be one channel, got shape {arr.shape}")
-    if arr.min(initial=0) < 0 or arr.max(initial=0) > 65535:
-        raise DataFormatError(path, "depth PNG values outside uint16")
-    return arr / np.float32(DEPTH_SCALE)
-
-
-def write_depth_png(path: str | Path, depth: np.ndarray) -> None:
-    """Write (H, W) metres as a uint16 PNG of depth * 256, atomically. Non-finite or <= 0 -> 0 (none); depth
-    beyond 255.996 m saturates at 65535."""
-    path = Path(path)
-    d = np.asarray(depth, dtype=np.float64)
-    if d.ndim != 2:
-        raise ValueError(f"write_depth_png needs an (H, W) array, got shape {d.shape}")
-    d = np.where(np.isfinite(d) & (d > 0), d, 0.0)
-    q = np.clip(np.round(d * DEPTH_SCALE), 0, 65535).astype(np.uint16)
-    atomic_write_bytes(path, _encode_image(path, Image.fromarray(q)))
-
-
-# ------------------------------------------------------------------------------------------------ YAML/JSON
-_YAML_BASE = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-_YAML_DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
-
-
-class _DatasetYamlLoader(_YAML_BASE):  # type: ignore[misc, valid-type]
-    """Safe loader that also understands what OpenCDA's (unsafe) dumper leaves in OPV2V YAMLs.
-
-    ``!!python/tuple`` becomes a list; numpy scalars (``!!python/object/apply:numpy...scalar`` with a dtype
-    and raw bytes) are decoded from their bytes without importing or calling anything; every other
-    ``!!python/...`` tag is an error. Floats written without a dot (``1e-05``) are read as floats, which
-    YAML 1.1 resolvers otherwise read as strings.
-    """
-
-
-def _construct_python(loader: yaml.SafeLoader, suffix: str, node: yaml.Node) -> Any:
-    if suffix == "tuple":
-        return loader.construct_sequence(node, deep=True)
-    if suffix.startswith("object/apply:numpy") and suffix.endswith(".dtype"):
-        args = loader.construct_mapping(node, deep=True).get("args") if isinstance(node, yaml.MappingNode) \
-            else loader.construct_sequence(node, deep=True)
-        return np.dtype(str(args[0]))
-    if suffix.startswith("object/apply:numpy") and suffix.endswith("multiarray.scalar"):
-        args = loader.construct_sequence(node, deep=True) if isinstance(node, yaml.SequenceNode) \
-            else loader.construct_mapping(node, deep=True).get("args")
-        if not (isinstance(args, list) and len(args) == 2 and isinstance(args[0], np.dtype)
-                and isinstance(args[1], (bytes, str))):
-            raise yaml.constructor.ConstructorError(None, None, "malformed numpy scalar", node.start_mark)
-        raw = args[1].encode("latin-1") if isinstance(args[1], str) else args[1]
-        return np.frombuffer(raw, dtype=args[0], count=1)[0].item()
-    raise yaml.constructor.ConstructorError(None, None, f"refusing unsafe tag !!python/{suffix}", node.start_mark)
-
-
-_DatasetYamlLoader.add_multi_constructor("tag:yaml.org,2002:python/", _construct_python)
-_DatasetYamlLoader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
-                   |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
-                   |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
-                   |[-+]?[0-9][0-9_]*(?::[0-5]?[0-9])+\.[0-9_]*
-                   |[-+]?\.(?:inf|Inf|INF)
-                   |\.(?:nan|NaN|NAN))$""", re.X),
-    list("-+0123456789."))
-
-
-def read_yaml(path: str | Path) -> dict:
-    """Read a YAML mapping safely (see :class:`_DatasetYamlLoader`); an empty or non-mapping file is an error."""
-    path = Path(path)
-    text = _read_bytes(path)
-    try:
-        data = yaml.load(text, Loader=_DatasetYamlLoader)  # noqa: S506 - a SafeLoader subclass
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" (line {mark.line + 1})" if mark is not None else ""
-        raise DataFormatError(path, f"bad YAML{where}: {getattr(exc, 'problem', None) or exc}") from None
-    except (ValueError, TypeError) as exc:
-        raise DataFormatError(path, f"bad YAML value: {exc}") from None
-    if not isinstance(data, dict):
-        raise DataFormatError(path, f"YAML must hold a mapping, got {type(data).__name__}")
-    return data
-
-
-def read_json(path: str | Path) -> Any:
-    """Read a JSON file (any top-level type)."""
-    path = Path(path)
-    text = _read_bytes(path)
-    try:
-        return json.loads(text)
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise DataFormatError(path, f"bad JSON: {exc}") from None
-
-
-def to_plain(data: Any) -> Any:
-    """numpy arrays / scalars / tuples / paths -> plain Python lists, numbers and strings, recursively."""
-    if isinstance(data, dict):
-        return {(k.item() if isinstance(k, np.generic) else k): to_plain(v) for k, v in data.items()}
-    if isinstance(data, (list, tuple)):
-        return [to_plain(v) for v in data]
-    if isinstance(data, np.ndarray):
-        return data.tolist()
-    if isinstance(data, np.generic):
-        return data.item()
-    if isinstance(data, Path):
-        return str(data)
-    return data
-
-
-def write_yaml(path: str | Path, data: dict) -> None:
-    """Write a mapping as block YAML (numpy values converted), atomically."""
-    text = yaml.dump(to_plain(data), Dumper=_YAML_DUMPER, sort_keys=False, default_flow_style=None, width=120)
-    atomic_write_bytes(Path(path), text.encode("utf-8"))
-
-
-def write_json(path: str | Path, data: Any, *, indent: int | None = 2) -> None:
-    """Write JSON (numpy values converted; NaN/inf refused), atomically."""
-    text = json.dumps(to_plain(data), indent=indent, allow_nan=False)
-    atomic_write_bytes(Path(path), text.encode("utf-8"))
-
-
-# ------------------------------------------------------------------------------------------ value checking
-def finite_array(path: str | Path, value: Any, shape: tuple[int, ...], what: str) -> np.ndarray:
-    """``value`` as a float64 array of ``shape`` (any nesting with the right number of elements, e.g. DAIR's
-    3x1 translations or 9-number ``cam_K``), all finite; otherwise DataFormatError naming ``what``."""
-    if value is None:
-        raise DataFormatError(path, f"{what} is missing")
-    try:
-        arr = np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise DataFormatError(path, f"{what} is not a numeric array: {str(value)[:80]}") from None
-    if arr.size != int(np.prod(shape)):
-        raise DataFormatError(path, f"{what} must have shape {shape}, got {arr.shape}")
-    if not np.isfinite(arr).all():
-        raise DataFormatError(path, f"{what} holds a non-finite value")
-    return arr.reshape(shape)
-
-
-def require_key(path: str | Path, data: Any, key: str, where: str = "") -> Any:
-    """``data[key]`` or a DataFormatError saying which key is missing (``where`` names the enclosing part)."""
-    if not isinstance(data, dict):
-        raise DataFormatError(path, f"{where or 'file'} must be a mapping, got {type(data).__name__}")
-    if key not in data:
-        raise DataFormatError(path, f"missing key '{key}'" + (f" in {where}" if where else ""))
-    return data[key]

@@ -1,0 +1,78 @@
+"""RGB images (PNG/JPG) and 16-bit depth PNGs: decoding checked up front, atomic writes."""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+import numpy as np
+from PIL import Image, UnidentifiedImageError
+
+from bm2cp.data.io.files import atomic_write_bytes, read_bytes
+from bm2cp.errors import DataFormatError
+
+
+def _open_image(path: Path) -> Image.Image:
+    data = read_bytes(path)
+    try:
+        img = Image.open(io.BytesIO(data))
+        img.load()  # decode now: a truncated or corrupt file fails here, not later in a worker
+        return img
+    except (UnidentifiedImageError, OSError, SyntaxError, ValueError, Image.DecompressionBombError) as exc:
+        raise DataFormatError(path, f"corrupt or truncated image: {exc}") from None
+
+
+def read_image(path: str | Path) -> np.ndarray:
+    """Read a PNG/JPG -> (H, W, 3) uint8 RGB (greyscale and RGBA are converted)."""
+    path = Path(path)
+    img = _open_image(path)
+    return np.asarray(img.convert("RGB"), dtype=np.uint8).copy()
+
+
+def _encode_image(path: Path, img: Image.Image) -> bytes:
+    fmt = {".png": "PNG", ".jpg": "JPEG", ".jpeg": "JPEG"}.get(path.suffix.lower())
+    if fmt is None:
+        raise ValueError(f"{path}: image files must end in .png, .jpg or .jpeg")
+    buf = io.BytesIO()
+    img.save(buf, format=fmt, **({"quality": 95} if fmt == "JPEG" else {"compress_level": 1}))
+    return buf.getvalue()
+
+
+def write_image(path: str | Path, image: np.ndarray) -> None:
+    """Write an (H, W, 3) uint8 RGB image as PNG or JPG (by suffix), atomically."""
+    path = Path(path)
+    arr = np.asarray(image)
+    if arr.ndim != 3 or arr.shape[2] != 3 or arr.dtype != np.uint8:
+        raise ValueError(f"write_image needs (H, W, 3) uint8, got {arr.shape} {arr.dtype}")
+    atomic_write_bytes(path, _encode_image(path, Image.fromarray(arr, mode="RGB")))
+
+
+#: Depth PNG scale: uint16 value = metres * 256 (KITTI depth convention), so the range is [0, 255.996] m.
+DEPTH_SCALE = 256.0
+
+
+def read_depth_png(path: str | Path) -> np.ndarray:
+    """Read a 16-bit depth PNG -> (H, W) float32 metres (value / 256; 0 = no surface)."""
+    path = Path(path)
+    img = _open_image(path)
+    if img.mode not in ("I;16", "I;16B", "I;16L", "I"):
+        raise DataFormatError(path, f"depth PNG must be 16-bit greyscale, got mode {img.mode}")
+    arr = np.asarray(img).astype(np.float32)
+    if arr.ndim != 2:
+        raise DataFormatError(path, f"depth PNG must be one channel, got shape {arr.shape}")
+    if arr.min(initial=0) < 0 or arr.max(initial=0) > 65535:
+        raise DataFormatError(path, "depth PNG values outside uint16")
+    return arr / np.float32(DEPTH_SCALE)
+
+
+def write_depth_png(path: str | Path, depth: np.ndarray) -> None:
+    """Write (H, W) metres as a uint16 PNG of depth * 256, atomically. Non-finite or <= 0 -> 0 (none); depth
+    beyond 255.996 m saturates at 65535."""
+    path = Path(path)
+    d = np.asarray(depth, dtype=np.float64)
+    if d.ndim != 2:
+        raise ValueError(f"write_depth_png needs an (H, W) array, got shape {d.shape}")
+    d = np.where(np.isfinite(d) & (d > 0), d, 0.0)
+    q = np.clip(np.round(d * DEPTH_SCALE), 0, 65535).astype(np.uint16)
+    atomic_write_bytes(path, _encode_image(path, Image.fromarray(q)))
+
