@@ -132,7 +132,7 @@ def run_plan(*, cfg: SimConfig, plan: RunPlan, out: str | Path, workers: int = 1
 
 
 def _run_dair(cfg: SimConfig, todo: list[ScenarioSpec], out: Path, workers: int, bar) -> int:
-    from bm2cp.data.dair import DAIRWriter
+    from bm2cp.data.dair_writer import DAIRWriter
 
     by_name = {s.name: s for s in todo}
     writer = DAIRWriter(out)

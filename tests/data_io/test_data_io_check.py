@@ -9,7 +9,7 @@ import pytest
 
 from bm2cp.cli import main
 from bm2cp.data.check import check_dataset
-from bm2cp.data.dair import DAIRWriter
+from bm2cp.data.dair_writer import DAIRWriter
 from bm2cp.data.opv2v import OPV2VWriter
 from bm2cp.data.types import AgentFrame, CameraView, ScenarioFrame
 from bm2cp.geometry.poses import pose_from_xyz_yaw

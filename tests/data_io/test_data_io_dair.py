@@ -7,7 +7,8 @@ import json
 import numpy as np
 import pytest
 
-from bm2cp.data.dair import DAIRReader, DAIRWriter
+from bm2cp.data.dair import DAIRReader
+from bm2cp.data.dair_writer import DAIRWriter
 from bm2cp.data.datasets import detect_format, open_dataset
 from bm2cp.data.io import read_json, read_pcd, write_image
 from bm2cp.data.opv2v import OPV2VReader
