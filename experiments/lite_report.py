@@ -1,0 +1,136 @@
+"""Every markdown table of the lite comparison from the result files `experiments/lite_comparison.sh` writes.
+
+    .venv/bin/python experiments/lite_report.py runs/lite/results > report.md
+
+Reads (each optional; a missing file is left out of its table and listed at the end):
+``<m>.yaml`` for every method and ``late.yaml``; ``where2comm_sweep/`` and ``bm2cp_sweep/`` (``validate-<v>.yaml``,
+``test-<v>.yaml``, ``chosen.yaml``); ``table2/ego=<s>,nearby=<s>.yaml``; ``depth_eval/<mode>.yaml``;
+``noise/<m>-<std>.yaml``, ``noise/where2comm-<threshold>-<std>.yaml``; ``robust/<m>-<std>.yaml`` and
+``robust/bm2cp-all-<std>.yaml`` (``--pose-correction`` runs). AP is in percent; "log2 volume" is the paper's Comm
+(log2 of the feature values a frame's collaborators send to the ego); KiB counts everything sent to the ego.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import yaml
+
+METHODS = ("no_fusion", "late", "early", "max", "attention", "where2comm", "bm2cp")
+SENSOR_ROWS = ("both,nearby=both", "camera,nearby=lidar", "camera,nearby=both", "lidar,nearby=lidar",
+               "lidar,nearby=both", "both,nearby=camera", "both,nearby=lidar")
+NOISE = ("0.2", "0.4", "0.6")
+HEAD = "| {} | AP@0.3 | AP@0.5 | AP@0.7 | log2 volume | KiB / frame |\n|---|---|---|---|---|---|"
+
+
+class Results:
+    """Loads result YAMLs below ``root`` and remembers which were missing."""
+
+    def __init__(self, root: Path) -> None:
+        self.root = root
+        self.missing: list[str] = []
+
+    def get(self, rel: str) -> dict | None:
+        path = self.root / rel
+        if not path.is_file():
+            self.missing.append(rel)
+            return None
+        return yaml.safe_load(path.read_text())
+
+
+def ap(r: dict, iou: str) -> str:
+    return f"{100 * r['ap'][iou]:.2f}"
+
+
+def row(label: str, r: dict, extra: str = "") -> str:
+    comm = r.get("communication") or {}
+    return (f"| {label} | {ap(r, '0.3')} | {ap(r, '0.5')} | {ap(r, '0.7')} | "
+            f"{comm.get('log2_value_elements') or 0.0:.2f} | {(comm.get('mean_bytes') or 0.0) / 1024:.1f} |{extra}")
+
+
+def sweep(res: Results, folder: str) -> tuple[list[str], str | None]:
+    """Rows of a comm_sweep.py folder (test metrics, validation AP@0.5 last) and the chosen value."""
+    chosen = res.get(f"{folder}/chosen.yaml")
+    pick = None if chosen is None else float(chosen["value"])
+    values = sorted({p.stem.split("-", 1)[1] for p in (res.root / folder).glob("test-*.yaml")}, key=float)
+    rows = []
+    for v in values:
+        test, val = res.get(f"{folder}/test-{v}.yaml"), res.get(f"{folder}/validate-{v}.yaml")
+        if test is None:
+            continue
+        mark = " *" if pick is not None and float(v) == pick else ""
+        rows.append(row(f"{v}{mark}", test, f" {ap(val, '0.5') if val else '-'} |"))
+    return rows, (None if pick is None else next((v for v in values if float(v) == pick), str(pick)))
+
+
+def main(argv: list[str]) -> int:
+    if len(argv) != 1 or not Path(argv[0]).is_dir():
+        print(__doc__)
+        return 2
+    res = Results(Path(argv[0]))
+    w2c_rows, w2c = sweep(res, "where2comm_sweep")
+    b2c_rows, _ = sweep(res, "bm2cp_sweep")
+
+    print("## Methods (test split)\n\n" + HEAD.format("method"))
+    for m in METHODS:
+        r = res.get(f"{m}.yaml")
+        if r is not None:
+            print(row(m + (" (threshold of training)" if m == "where2comm" else ""), r))
+        if m == "where2comm" and w2c is not None:
+            r = res.get(f"where2comm_sweep/test-{w2c}.yaml")
+            if r is not None:
+                print(row(f"where2comm, threshold {w2c} (chosen on validation)", r))
+
+    for title, rows in (("Where2comm threshold sweep", w2c_rows),
+                        ("BM2CP hybrid-cell threshold sweep (`model.params.preference.hybrid_threshold`)", b2c_rows)):
+        if rows:
+            print(f"\n## {title}\n\n* = chosen on validation (largest value within 1 AP@0.5 point of the best).\n")
+            print("| value | AP@0.3 | AP@0.5 | AP@0.7 | log2 volume | KiB / frame | val AP@0.5 |\n" + "|---" * 7 + "|")
+            print("\n".join(rows))
+
+    print("\n## Missing sensors (BM2CP weights, no fine-tuning)\n\n" + HEAD.format("ego / nearby"))
+    for s in SENSOR_ROWS:
+        r = res.get("bm2cp.yaml" if s == "both,nearby=both" else f"table2/ego={s}.yaml")
+        if r is not None:
+            print(row(s.replace(",nearby=", " / "), r))
+
+    print("\n## Cooperative depth switched at evaluation time\n\n" + HEAD.format("depth_mode"))
+    for mode, rel in (("all (as trained)", "bm2cp.yaml"), ("ego", "depth_eval/ego.yaml"),
+                      ("none", "depth_eval/none.yaml")):
+        r = res.get(rel)
+        if r is not None:
+            print(row(mode, r))
+
+    print("\n## Localization noise (AP@0.5 / AP@0.7; std in m on x, y and in degrees on yaw)\n")
+    print("| model | 0 | " + " | ".join(NOISE) + " |\n|---|---|" + "---|" * len(NOISE))
+    lines = [("attention", "attention.yaml", "noise/attention-{}.yaml"),
+             ("attention + pose correction", None, "robust/attention-{}.yaml"),
+             (f"where2comm, threshold {w2c}", f"where2comm_sweep/test-{w2c}.yaml", f"noise/where2comm-{w2c}-{{}}.yaml"),
+             ("bm2cp", "bm2cp.yaml", "noise/bm2cp-{}.yaml"),
+             ("bm2cp-robust (LiDAR-only boxes)", None, "robust/bm2cp-{}.yaml"),
+             ("bm2cp-robust (boxes from all sensors)", None, "robust/bm2cp-all-{}.yaml")]
+    errors = []
+    for label, clean, pattern in lines:
+        cells = []
+        for rel in [clean] + [pattern.format(n) for n in NOISE]:
+            path = None if rel is None else res.root / rel
+            r = yaml.safe_load(path.read_text()) if path is not None and path.is_file() else None
+            cells.append(f"{ap(r, '0.5')} / {ap(r, '0.7')}" if r else "")
+            if r and r.get("pose_errors"):
+                e = r["pose_errors"]
+                errors.append(f"| {label} | {r['noise_xy_std']} | {e['xy_error_before_m']:.3f} -> "
+                              f"{e['xy_error_after_m']:.3f} | {e['yaw_error_before_deg']:.3f} -> "
+                              f"{e['yaw_error_after_deg']:.3f} |")
+        if any(cells):
+            print(f"| {label} | " + " | ".join(cells) + " |")
+    if errors:
+        print("\nMean collaborator pose error against the clean poses, before -> after correction:\n")
+        print("| run | noise | xy error, m | yaw error, deg |\n|---|---|---|---|\n" + "\n".join(errors))
+    if res.missing:
+        print("\nNot found: " + ", ".join(sorted(set(res.missing))))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1:]))
