@@ -40,6 +40,9 @@ for s in ego=camera,nearby=lidar ego=camera,nearby=both ego=lidar,nearby=lidar e
          ego=both,nearby=camera ego=both,nearby=lidar; do
   $BM2CP eval "$RUNS/bm2cp" --split test --sensors "$s" --out "$RUNS/results/table2/$s.yaml" > /dev/null
 done
+# the gap left by the preference mask: the same weights with every cell sent
+$BM2CP eval "$RUNS/bm2cp" --split test model.params.preference.{lidar,camera,normal,no_hybrid}_threshold=0 \
+  --out "$RUNS/results/bm2cp_sendall.yaml" > /dev/null
 for d in none ego; do  # cooperative depth switched off at evaluation time (the trained model uses all)
   $BM2CP eval "$RUNS/bm2cp" --split test "model.params.camera.depth_mode=$d" --out "$RUNS/results/depth_eval/$d.yaml" > /dev/null
 done

@@ -3,7 +3,7 @@
     .venv/bin/python experiments/lite_report.py runs/lite/results > report.md
 
 Reads (each optional; a missing file is left out of its table and listed at the end):
-``<m>.yaml`` for every method and ``late.yaml``; ``where2comm_sweep/`` and ``bm2cp_sweep/`` (``validate-<v>.yaml``,
+``<m>.yaml`` for every method and ``late.yaml``; ``bm2cp_sendall.yaml``; ``where2comm_sweep/`` and ``bm2cp_sweep/`` (``validate-<v>.yaml``,
 ``test-<v>.yaml``, ``chosen.yaml``); ``table2/ego=<s>,nearby=<s>.yaml``; ``depth_eval/<mode>.yaml``;
 ``noise/<m>-<std>.yaml``, ``noise/where2comm-<threshold>-<std>.yaml``; ``robust/<m>-<std>.yaml`` and
 ``robust/bm2cp-all-<std>.yaml`` (``--pose-correction`` runs). AP is in percent; "log2 volume" is the paper's Comm
@@ -81,6 +81,8 @@ def main(argv: list[str]) -> int:
             r = res.get(f"where2comm_sweep/test-{w2c}.yaml")
             if r is not None:
                 print(row(f"where2comm, threshold {w2c} (chosen on validation)", r))
+        if m == "bm2cp" and (res.root / "bm2cp_sendall.yaml").is_file():
+            print(row("bm2cp, every cell sent (all preference thresholds 0)", res.get("bm2cp_sendall.yaml")))
 
     for title, rows in (("Where2comm threshold sweep", w2c_rows),
                         ("BM2CP hybrid-cell threshold sweep (`model.params.preference.hybrid_threshold`)", b2c_rows)):
