@@ -51,6 +51,8 @@ def row(label: str, r: dict, extra: str = "") -> str:
 
 def sweep(res: Results, folder: str) -> tuple[list[str], str | None]:
     """Rows of a comm_sweep.py folder (test metrics, validation AP@0.5 last) and the chosen value."""
+    if not (res.root / folder).is_dir():
+        return [], None
     chosen = res.get(f"{folder}/chosen.yaml")
     pick = None if chosen is None else float(chosen["value"])
     values = sorted({p.stem.split("-", 1)[1] for p in (res.root / folder).glob("test-*.yaml")}, key=float)
