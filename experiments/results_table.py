@@ -13,24 +13,20 @@ import sys
 from pathlib import Path
 
 import yaml
+from lite_report import HEAD, row  # beside this script, whose folder Python puts on sys.path
 
 
 def main(argv: list[str]) -> int:
     if not argv or any("=" not in a for a in argv):
         print(__doc__)
         return 2
-    print("| method | AP@0.3 | AP@0.5 | AP@0.7 | log2 volume | KiB / frame |\n|---|---|---|---|---|---|")
+    print(HEAD.format("method"))
     for arg in argv:
         label, path = arg.split("=", 1)  # labels cannot hold "=", paths can
         if not Path(path).is_file():
             print(f"results_table: {path}: no such result file (argument {arg!r})", file=sys.stderr)
             return 2
-        r = yaml.safe_load(Path(path).read_text())
-        ap, comm = r["ap"], r.get("communication") or {}
-        log2 = comm.get("log2_value_elements") or 0.0
-        kib = (comm.get("mean_bytes") or 0.0) / 1024
-        print(f"| {label} | {100 * ap['0.3']:.2f} | {100 * ap['0.5']:.2f} | {100 * ap['0.7']:.2f} "
-              f"| {log2:.2f} | {kib:.1f} |")
+        print(row(label, yaml.safe_load(Path(path).read_text())))
     return 0
 
 
