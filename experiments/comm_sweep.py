@@ -8,7 +8,8 @@ within ``--tolerance`` points of the best validation AP@0.5 of the sweep. The te
     .venv/bin/python experiments/comm_sweep.py runs/lite/where2comm --out runs/lite/results/sweep \
         --values 0.01 0.03 0.05 0.1 0.2 0.3 [--tolerance 1.0] [KEY=VALUE ...]
 
-Extra KEY=VALUE arguments (e.g. ``data.root=...``) are passed to every ``bm2cp eval``.
+Extra KEY=VALUE arguments (e.g. ``data.root=...``), before or after the options, are passed to every
+``bm2cp eval``.
 """
 
 from __future__ import annotations
@@ -47,6 +48,16 @@ def main() -> int:
     p.add_argument("--val-split", default="validate")
     p.add_argument("--test-split", default="test")
     args = p.parse_args()
+    # ``--values`` is greedy: KEY=VALUE overrides written after it belong to ``overrides``.
+    args.overrides += [v for v in args.values if "=" in v]
+    args.values = [v for v in args.values if "=" not in v]
+    for v in args.values:
+        try:
+            float(v)
+        except ValueError:
+            p.error(f"--values: {v!r} is not a number")
+    if not args.values:
+        p.error("--values: no value to sweep")
     bm2cp = str(Path(sys.executable).with_name("bm2cp"))
     if not os.access(bm2cp, os.X_OK):
         bm2cp = "bm2cp"

@@ -1,4 +1,5 @@
-"""experiments/lite_report.py: tables from hand-written result files, chosen operating point, missing files."""
+"""experiments/lite_report.py and comm_sweep.py on hand-written result files: tables, chosen operating point,
+missing files, overrides after ``--values``."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ from pathlib import Path
 import yaml
 
 SCRIPT = Path(__file__).resolve().parents[1] / "experiments" / "lite_report.py"
+SWEEP = SCRIPT.with_name("comm_sweep.py")
 
 
 def _result(path: Path, ap: tuple[float, float, float], log2: float = 0.0, kib: float = 0.0, **extra) -> None:
@@ -48,3 +50,20 @@ def test_report_rows_chosen_point_and_missing(tmp_path: Path) -> None:
 def test_report_without_folder_prints_usage(tmp_path: Path) -> None:
     out = subprocess.run([sys.executable, str(SCRIPT), str(tmp_path / "absent")], capture_output=True, text=True)
     assert out.returncode == 2 and "lite_report.py" in out.stdout
+
+
+def test_sweep_reuses_results_and_takes_overrides_after_values(tmp_path: Path) -> None:
+    out = tmp_path / "sweep"
+    for v, val_ap, kib in (("0.01", 0.50, 900.0), ("0.05", 0.492, 300.0), ("0.1", 0.40, 10.0)):
+        _result(out / f"validate-{v}.yaml", (0.6, val_ap, 0.2))
+        _result(out / f"test-{v}.yaml", (0.6, val_ap + 0.01, 0.2), log2=18.0, kib=kib)
+    # Every result file exists, so no evaluation runs; an override swallowed by --values would start one.
+    cmd = [sys.executable, str(SWEEP), str(tmp_path / "run"), "--out", str(out), "--values", "0.01", "0.05",
+           "0.1", "data.root=/nowhere"]
+    text = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+    assert "| 0.05 * | 60.00 | 50.20 | 20.00 | 18.00 | 300.0 |" in text
+    chosen = yaml.safe_load((out / "chosen.yaml").read_text())
+    assert chosen["value"] == 0.05 and chosen["val_ap@0.5"] == 0.492
+
+    bad = subprocess.run([*cmd[:-1], "abc"], capture_output=True, text=True)
+    assert bad.returncode == 2 and "'abc' is not a number" in bad.stderr
