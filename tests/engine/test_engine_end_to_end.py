@@ -1,9 +1,13 @@
 """The real pipeline through the CLI: an OPV2V folder on disk -> `bm2cp train lite-no_fusion` (one epoch)
--> `bm2cp eval` (with --fusion late, noise, predictions, pictures) -> `bm2cp score` on the predictions."""
+-> `bm2cp eval` (with --fusion late, noise, predictions, pictures) -> `bm2cp score` on the predictions ->
+`experiments/visibility_recall.py` on them."""
 
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -68,6 +72,15 @@ def test_train_eval_score_through_the_cli(dataset, tmp_path, capsys):
     assert main(["score", str(preds), "--out", str(tmp_path / "score.yaml")]) == 0
     score = yaml.safe_load((tmp_path / "score.yaml").read_text())
     assert score["ap"] == result["ap"] and score["num_gt"] == 4
+
+    # Both cars carry points of both agents, which share a heading: every box is "ego and others", yaw 0-30.
+    script = Path(__file__).resolve().parents[2] / "experiments" / "visibility_recall.py"
+    out = subprocess.run([sys.executable, str(script), str(run), str(preds)], check=True, capture_output=True,
+                         text=True).stdout
+    assert "| GT boxes | 0 | 4 | 0 | 0 | 4 | 0 | 0 |" in out and "| preds |" in out
+    bad = subprocess.run([sys.executable, str(script), str(run), str(tmp_path / "late.json")], capture_output=True,
+                         text=True)
+    assert bad.returncode == 2 and "late.json" in bad.stderr and "Traceback" not in bad.stderr
 
     # A run folder that already holds checkpoints is not overwritten without --resume.
     code = main(["train", "lite-no_fusion", *overrides, "--out", str(run)])

@@ -1,0 +1,148 @@
+"""Who sees each GT box, and recall split by it: where collaboration helps and where a fusion hurts.
+
+A GT box is *seen* by an agent when at least ``min_points`` of its LiDAR points fall inside the box. Ego
+points are in the ego frame already; a collaborator's points are moved there with the clean pose
+(``sample.to_ego_clean``, the frame the GT is in), so noise settings do not change who sees what. Boxes seen by
+the ego and a collaborator are further split by the relative yaw of the two agents (the largest over the
+collaborators that see the box): feature maps warped by about 90 degrees carry their channels' orientation
+meaning along, which element-wise fusions cannot undo.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Iterable, Sequence
+
+import numpy as np
+
+from bm2cp.data.sample import CooperativeSample
+from bm2cp.geometry.boxes import points_in_boxes
+from bm2cp.geometry.iou import bev_iou
+
+GROUPS = ("ego only", "ego and others", "others only", "nobody")
+YAW_BINS = ((0.0, 30.0), (30.0, 150.0), (150.0, 180.0))
+
+
+@dataclass(frozen=True)
+class BoxVisibility:
+    """Per GT box of one sample (M boxes, the sample's order).
+
+    Attributes:
+        ego_points: (M,) int, ego LiDAR points inside the box.
+        other_points: (M,) int, collaborators' points inside the box (summed over collaborators).
+        relative_yaw_deg: (M,) float in [0, 180], the largest ego-collaborator yaw difference among the
+            collaborators that see the box; 0 where none does.
+    """
+
+    ego_points: np.ndarray
+    other_points: np.ndarray
+    relative_yaw_deg: np.ndarray
+
+    def groups(self, min_points: int = 5) -> np.ndarray:
+        """(M,) int index into :data:`GROUPS`."""
+        ego = self.ego_points >= min_points
+        others = self.other_points >= min_points
+        return np.where(ego & ~others, 0, np.where(ego & others, 1, np.where(others, 2, 3)))
+
+
+def box_visibility(sample: CooperativeSample, *, min_points: int = 5) -> BoxVisibility:
+    """Count each agent's points in each GT box of ``sample`` (see the module docstring for the frames)."""
+    gt = np.asarray(sample.gt_boxes, dtype=np.float64).reshape(-1, 7)
+    m = len(gt)
+    ego = np.zeros(m, dtype=np.int64)
+    others = np.zeros(m, dtype=np.int64)
+    yaw = np.zeros(m, dtype=np.float64)
+    for j, agent in enumerate(sample.agents):
+        pts = agent.points
+        if pts is None or len(pts) == 0 or m == 0:
+            continue
+        xyz = np.asarray(pts, dtype=np.float64)[:, :3]
+        if j == 0:
+            ego += points_in_boxes(xyz, gt).sum(0)
+            continue
+        t = np.asarray(sample.to_ego_clean[j], dtype=np.float64)
+        count = points_in_boxes(xyz @ t[:3, :3].T + t[:3, 3], gt).sum(0)
+        others += count
+        dyaw = abs(float(np.degrees(np.arctan2(t[1, 0], t[0, 0]))))
+        yaw = np.where(count >= min_points, np.maximum(yaw, dyaw), yaw)
+    return BoxVisibility(ego_points=ego, other_points=others, relative_yaw_deg=yaw)
+
+
+def detected(pred_boxes: np.ndarray, pred_scores: np.ndarray, gt_boxes: np.ndarray, *, iou_threshold: float,
+             score_threshold: float) -> np.ndarray:
+    """(M,) bool: a detection scoring above ``score_threshold`` overlaps the GT box with BEV IoU >= the threshold.
+
+    A recall diagnostic, not AP: a detection may cover several GT boxes (there is no one-to-one matching).
+    """
+    gt = np.asarray(gt_boxes, dtype=np.float64).reshape(-1, 7)
+    keep = np.asarray(pred_scores) > score_threshold
+    boxes = np.asarray(pred_boxes, dtype=np.float64).reshape(-1, 7)[keep]
+    if len(gt) == 0 or len(boxes) == 0:
+        return np.zeros(len(gt), dtype=bool)
+    return bev_iou(boxes, gt).max(0) >= iou_threshold
+
+
+@dataclass
+class GroupRecall:
+    """Hits and totals per visibility group, and per relative-yaw bin of the ``ego and others`` group."""
+
+    hits: np.ndarray
+    totals: np.ndarray
+    yaw_hits: np.ndarray
+    yaw_totals: np.ndarray
+
+    @staticmethod
+    def empty() -> "GroupRecall":
+        z = np.zeros(len(GROUPS), dtype=np.int64)
+        y = np.zeros(len(YAW_BINS), dtype=np.int64)
+        return GroupRecall(z.copy(), z.copy(), y.copy(), y.copy())
+
+    def add(self, hit: np.ndarray, visibility: BoxVisibility, *, min_points: int = 5) -> None:
+        g = visibility.groups(min_points)
+        for k in range(len(GROUPS)):
+            self.totals[k] += int((g == k).sum())
+            self.hits[k] += int((hit & (g == k)).sum())
+        both = g == 1
+        for k, (lo, hi) in enumerate(YAW_BINS):
+            inside = both & (visibility.relative_yaw_deg >= lo)
+            inside &= (visibility.relative_yaw_deg < hi) if k < len(YAW_BINS) - 1 else \
+                (visibility.relative_yaw_deg <= hi)
+            self.yaw_totals[k] += int(inside.sum())
+            self.yaw_hits[k] += int((hit & inside).sum())
+
+    @staticmethod
+    def _rates(hits: np.ndarray, totals: np.ndarray) -> list[float | None]:
+        return [None if t == 0 else float(h) / float(t) for h, t in zip(hits, totals)]
+
+    def recall(self) -> list[float | None]:
+        return self._rates(self.hits, self.totals)
+
+    def yaw_recall(self) -> list[float | None]:
+        return self._rates(self.yaw_hits, self.yaw_totals)
+
+
+def group_recall(frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray, BoxVisibility]], *,
+                 iou_threshold: float = 0.5, score_threshold: float = 0.2, min_points: int = 5) -> GroupRecall:
+    """Accumulate :class:`GroupRecall` over ``(pred_boxes, pred_scores, gt_boxes, visibility)`` per frame."""
+    out = GroupRecall.empty()
+    for boxes, scores, gt, vis in frames:
+        hit = detected(boxes, scores, gt, iou_threshold=iou_threshold, score_threshold=score_threshold)
+        out.add(hit, vis, min_points=min_points)
+    return out
+
+
+def table_header() -> str:
+    cols = list(GROUPS) + [f"both, yaw {int(lo)}-{int(hi)} deg" for lo, hi in YAW_BINS]
+    return "| predictions | " + " | ".join(cols) + " |\n|---|" + "---|" * len(cols)
+
+
+def table_row(name: str, r: GroupRecall) -> str:
+    def cell(v: float | None) -> str:
+        return "" if v is None else f"{100 * v:.1f}"
+
+    return f"| {name} | " + " | ".join(cell(v) for v in r.recall() + r.yaw_recall()) + " |"
+
+
+def totals_row(r: GroupRecall) -> str:
+    counts: Sequence[int] = list(r.totals) + list(r.yaw_totals)
+    return "| GT boxes | " + " | ".join(str(int(c)) for c in counts) + " |"

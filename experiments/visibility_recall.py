@@ -1,0 +1,84 @@
+"""Recall split by who sees each GT box (ego only / ego and others / others only / nobody), from predictions files.
+
+    .venv/bin/python experiments/visibility_recall.py RUN_DIR PRED.npz [PRED.npz ...] [KEY=VALUE ...] \
+        [--iou 0.5] [--score 0.2] [--min-points 5]
+
+``RUN_DIR`` gives the dataset (its ``config.yaml``, changed by ``KEY=VALUE`` overrides such as
+``data.root=...``); the split is the predictions files' (their metadata). The ``PRED.npz`` files are
+``bm2cp eval --save-predictions`` outputs of the same split; their frames are matched to the dataset by frame id
+and their GT must equal the dataset's. The GT boxes seen by the ego and by a collaborator are also split by the
+relative yaw of the two agents. Prints one markdown table (recall in percent), with the GT counts as last row.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from bm2cp.engine.builders import build_dataset
+from bm2cp.errors import BM2CPError
+from bm2cp.engine.experiment import load_experiment
+from bm2cp.eval.predictions import load_predictions
+from bm2cp.eval.visibility import box_visibility, group_recall, table_header, table_row, totals_row
+
+
+def main(argv: list[str] | None = None) -> int:
+    try:
+        return _main(argv)
+    except BM2CPError as exc:  # bad files and configs: one line naming the file, no traceback
+        print(f"visibility_recall: error: {exc}", file=sys.stderr)
+        return 2
+
+
+def _main(argv: list[str] | None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("run", type=Path, help="run folder whose config.yaml names the dataset")
+    p.add_argument("items", nargs="+", metavar="PRED.npz | KEY=VALUE")
+    p.add_argument("--iou", type=float, default=0.5, help="BEV IoU a detection needs (default 0.5)")
+    p.add_argument("--score", type=float, default=0.2, help="score a detection needs (default 0.2)")
+    p.add_argument("--min-points", type=int, default=5, help="points that make a box seen (default 5)")
+    args = p.parse_args(argv)
+    overrides = [i for i in args.items if "=" in i]
+    paths = [Path(i) for i in args.items if "=" not in i]
+    if not paths:
+        p.error("no predictions file given")
+    sets = [load_predictions(path) for path in paths]
+    splits = {str(s.metadata.get("split", "test")) for s in sets}
+    if len(splits) != 1:
+        p.error(f"the predictions files come from different splits: {sorted(splits)}")
+    split = splits.pop()
+    cfg = load_experiment(args.run / "config.yaml", overrides)
+    dataset = build_dataset(cfg, split, training=False, modalities="lidar")
+    position = {f"{split}/{s}/{t:06d}": k for k, (s, t) in enumerate(dataset.frames)}
+
+    wanted = sorted({f.frame_id for s in sets for f in s.frames})
+    unknown = [i for i in wanted if i not in position]
+    if unknown:
+        p.error(f"{paths[0]}: frame {unknown[0]!r} (and {len(unknown) - 1} more) is not in split {split!r} "
+                f"of {cfg.data.dataset_root}")
+    samples = {i: dataset[position[i]] for i in wanted}
+    visibility = {i: box_visibility(s, min_points=args.min_points) for i, s in samples.items()}
+
+    print(f"Recall (%) at BEV IoU {args.iou}, score > {args.score}; a box is seen with >= {args.min_points} "
+          f"LiDAR points of an agent ({split} split of {cfg.data.dataset_root})\n")
+    print(table_header())
+    total = None
+    for path, s in zip(paths, sets):
+        for f in s.frames:
+            gt = np.asarray(samples[f.frame_id].gt_boxes).reshape(-1, 7)
+            if gt.shape != f.gt_boxes.shape or not np.allclose(gt, f.gt_boxes, atol=1e-4):
+                p.error(f"{path}: frame {f.frame_id!r} has GT that differs from the dataset's "
+                        f"({len(f.gt_boxes)} boxes against {len(gt)}); was it written with other data settings?")
+        r = group_recall(((f.pred_boxes, f.pred_scores, f.gt_boxes, visibility[f.frame_id]) for f in s.frames),
+                         iou_threshold=args.iou, score_threshold=args.score, min_points=args.min_points)
+        total = r
+        print(table_row(path.stem, r))
+    print(totals_row(total))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
