@@ -76,12 +76,19 @@ class HeadConfig:
 
 @dataclass(kw_only=True)
 class CommConfig:
-    """Where2comm selection (threshold 0.01 at test, random top-K in training, 5x5 sigma-1 smoothing)."""
+    """Where2comm selection (threshold 0.01 at test, random top-K in training, 5x5 sigma-1 smoothing).
+
+    ``confidence_input``: the maps the detection head scores for the confidence map, ``fused_alone`` (each
+    agent's map through the collaborative fusion on its own, what the head is trained on) or ``features``
+    (the raw map, as selected before 2026-12-16). Training selects a random top-K, so either works with the
+    same weights. See ``CollaborativeDetector``.
+    """
 
     threshold: float = 0.01
     smooth_kernel: int = 5
     smooth_sigma: float = 1.0
     random_topk_train: bool = True
+    confidence_input: str = "fused_alone"
 
 
 @dataclass(kw_only=True)

@@ -6,6 +6,11 @@
   merged cloud once. LiDAR only.
 - ``"features"``: intermediate fusion; per-agent encoders + backbone, ``communication`` picks the sent BEV
   cells, the ego warps what it received into its frame and ``fusion`` merges it before the head.
+  A communication that needs confidence maps gets the head's scores on each agent's own map
+  (``confidence_input="features"``) or on that map fused with itself alone (``"fused_alone"``: each agent as a
+  one-agent sample). The second is what the head is trained on wherever an ego fuses nothing: a learned
+  fusion (attention with q/k/v/out projections and a residual) changes even a lone ego's map, so the head's
+  scores on the raw map are not calibrated (collaborators' peaks near 0.2 where fused ones reach 0.8).
 - ``"boxes"``: late fusion; every agent detects alone, collaborators send boxes, the ego merges by NMS.
   Training is single-agent: each agent's head is supervised with the sample's GT moved into its own frame
   with the clean pose (``samples[b].to_ego_clean``; the shared pose when samples are absent), keeping GT
@@ -97,8 +102,11 @@ class CollaborativeDetector(nn.Module):
         communication: Communication | None = None,
         fusion: CollabFusion | None = None,
         aux_loss: AuxiliaryLoss | None = None,
+        confidence_input: Literal["features", "fused_alone"] = "features",
     ) -> None:
         super().__init__()
+        if confidence_input not in ("features", "fused_alone"):
+            raise ValueError(f"confidence_input must be 'features' or 'fused_alone', got {confidence_input!r}")
         if lidar_encoder is None and camera_encoder is None:
             raise ValueError("a detector needs a LiDAR or a camera encoder")
         if lidar_encoder is not None and camera_encoder is not None and modal_fusion is None:
@@ -118,6 +126,7 @@ class CollaborativeDetector(nn.Module):
         self.head = head
         self.aux_loss = aux_loss
         self.share = share
+        self.confidence_input = confidence_input
 
     @property
     def modalities(self) -> str:
@@ -164,7 +173,7 @@ class CollaborativeDetector(nn.Module):
             )
         agent_head, confidence = None, None
         if self.communication.needs_confidence:
-            agent_head = self.head(feats.bev, feats.grid)
+            agent_head = self.head(self._confidence_maps(feats.bev), feats.grid)
             confidence = agent_head.confidence()
         comm = self.communication(feats, record_len=batch.record_len, to_ego=batch.to_ego, confidence=confidence)
         maps, mask = receive_bev(feats, comm, batch.record_len)
@@ -176,6 +185,14 @@ class CollaborativeDetector(nn.Module):
             comm_mask=comm.mask,
             camera=cam,
         )
+
+    def _confidence_maps(self, bev: torch.Tensor) -> torch.Tensor:
+        """The maps the confidence head reads: each agent's own, or fused with itself alone."""
+        if self.confidence_input == "features":
+            return bev
+        a = bev.shape[0]
+        alone = torch.ones(a, dtype=torch.long, device=bev.device)
+        return self.fusion(bev, bev.new_ones((a, 1) + tuple(bev.shape[2:])), alone)
 
     def _agent_gt(self, batch: Batch) -> list[torch.Tensor]:
         """Each agent's GT in its own frame (late fusion's single-agent supervision)."""

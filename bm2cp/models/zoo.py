@@ -118,6 +118,7 @@ def pointpillars(
     share: ShareLevel,
     communication: Callable[[DetectorConfig], Communication] | None = None,
     fusion: Callable[[DetectorConfig, int], CollabFusion] | None = None,
+    confidence_input: str = "features",
 ) -> CollaborativeDetector:
     """A PointPillars detector with the given collaboration parts."""
     cfg = detector_config(params)
@@ -132,6 +133,7 @@ def pointpillars(
     return CollaborativeDetector(
         lidar_encoder=encoder, backbone=backbone, head=anchor_head(cfg, in_channels=c, grid=head_grid),
         share=share, communication=None if communication is None else communication(cfg), fusion=fuse,
+        confidence_input=confidence_input,
     )
 
 
@@ -179,5 +181,10 @@ def attention(params: dict[str, Any]) -> CollaborativeDetector:
 @register("where2comm")
 def where2comm(params: dict[str, Any]) -> CollaborativeDetector:
     """Where2comm: confidence-selected sparse BEV cells, attention fusion."""
+    cfg = detector_config(params)
+    if cfg.comm.confidence_input not in ("features", "fused_alone"):
+        raise ConfigError(f"comm.confidence_input: must be 'features' or 'fused_alone', got "
+                          f"{cfg.comm.confidence_input!r}")
     return pointpillars(params, share="features", communication=where2comm_communication,
-                        fusion=lambda cfg, c: AttentionFusion(channels=c, heads=cfg.fusion.attention_heads))
+                        fusion=lambda cfg, c: AttentionFusion(channels=c, heads=cfg.fusion.attention_heads),
+                        confidence_input=cfg.comm.confidence_input)

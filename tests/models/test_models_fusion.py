@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 import torch
 
+from bm2cp.errors import ConfigError
 from bm2cp.models.comm.where2comm import Where2commCommunication
 from bm2cp.models.comm.exchange import transform_points_torch
 from bm2cp.models.fusion.attention import AttentionFusion, CellAttention
@@ -207,3 +208,34 @@ def test_late_merge_moves_received_boxes_into_the_ego_frame():
     assert torch.allclose(out.boxes[0], torch.tensor([5.0, 12.0, -1.0, 4.0, 1.7, 1.5, math.pi / 2]), atol=1e-5)
     assert torch.allclose(out.boxes[1, :2], torch.tensor([8.0, 2.0]), atol=1e-5)
     assert torch.allclose(out.scores, torch.tensor([0.9, 0.5]))
+
+
+@pytest.mark.parametrize("source", ["fused_alone", "features"])
+def test_where2comm_confidence_input(source, tiny_batch):
+    torch.manual_seed(0)
+    model = build_model("where2comm", {**TINY, "comm": {"confidence_input": source}}).eval()
+    with torch.no_grad():  # make the attention's residual branch matter, as after training
+        model.fusion.attention.out.weight.mul_(20.0)
+    seen = {}
+    forward = model.communication.forward
+
+    def spy(features, **kwargs):
+        seen["confidence"], seen["bev"] = kwargs["confidence"], features.bev
+        return forward(features, **kwargs)
+
+    model.communication.forward = spy
+    with torch.no_grad():
+        model(tiny_batch)
+        bev = seen["bev"]
+        a = bev.shape[0]
+        alone = model.fusion(bev, torch.ones(a, 1, *bev.shape[2:]), torch.ones(a, dtype=torch.long))
+        own = model.head(bev, model.head.grid).confidence()
+        fused = model.head(alone, model.head.grid).confidence()
+    expected, other = (fused, own) if source == "fused_alone" else (own, fused)
+    assert torch.allclose(seen["confidence"], expected, atol=1e-6)
+    assert not torch.allclose(seen["confidence"], other, atol=1e-3)
+
+
+def test_where2comm_confidence_input_is_checked():
+    with pytest.raises(ConfigError, match="confidence_input"):
+        build_model("where2comm", {**TINY, "comm": {"confidence_input": "head"}})

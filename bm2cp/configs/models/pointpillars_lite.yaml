@@ -34,5 +34,6 @@ comm:
   smooth_kernel: 5
   smooth_sigma: 1.0
   random_topk_train: true
+  confidence_input: fused_alone   # the head scores each agent's map fused alone (CollaborativeDetector)
 fusion:
   attention_heads: 4
