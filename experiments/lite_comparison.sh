@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reproduces the lite comparison table of the README: simulate the synthetic opv2v-lite data, train every method
+# Reproduces the lite comparison tables of the README: simulate the synthetic opv2v-lite data, train every method
 # with the packaged lite schedule (6 epochs, warm-up + cosine) on one CPU thread each (two lanes in parallel on
 # a 2-core machine), evaluate on the test split, then BM2CP's missing-sensor rows, the localization-noise rows
 # (with and without pose correction) and the bandwidth sweeps of Where2comm (operating point chosen on validation)
@@ -28,13 +28,18 @@ lane() {
   for m in "$@"; do
     $BM2CP train "lite-$m" "data.root=$DATA" data.num_workers=0 run.progress=false ${TRAIN_OVERRIDES[@]+"${TRAIN_OVERRIDES[@]}"} \
       --out "$RUNS/$m" --resume > "$RUNS/$m.train.log" 2>&1
-    $BM2CP eval "$RUNS/$m" --split test --out "$RUNS/results/$m.yaml" > "$RUNS/$m.eval.log" 2>&1
+    $BM2CP eval "$RUNS/$m" --split test --save-predictions "$RUNS/results/$m.npz" --out "$RUNS/results/$m.yaml" \
+      > "$RUNS/$m.eval.log" 2>&1
   done
 }
-lane bm2cp no_fusion early &
+lane bm2cp no_fusion early concat &
 lane attention where2comm max &
 wait
-$BM2CP eval "$RUNS/no_fusion" --split test --fusion late --out "$RUNS/results/late.yaml" > /dev/null
+$BM2CP eval "$RUNS/no_fusion" --split test --fusion late --save-predictions "$RUNS/results/late.npz" \
+  --out "$RUNS/results/late.yaml" > /dev/null
+# recall by who sees each GT box (ego / others / both, by relative yaw): where each fusion gains or loses
+"$(dirname "$BM2CP")/python" experiments/visibility_recall.py "$RUNS/no_fusion" "data.root=$DATA" \
+  "$RUNS"/results/{no_fusion,late,early,max,concat,attention,where2comm,bm2cp}.npz > "$RUNS/results/visibility.md"
 
 for s in ego=camera,nearby=lidar ego=camera,nearby=both ego=lidar,nearby=lidar ego=lidar,nearby=both \
          ego=both,nearby=camera ego=both,nearby=lidar; do

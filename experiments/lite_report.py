@@ -17,7 +17,7 @@ from pathlib import Path
 
 import yaml
 
-METHODS = ("no_fusion", "late", "early", "max", "attention", "where2comm", "bm2cp")
+METHODS = ("no_fusion", "late", "early", "max", "concat", "attention", "where2comm", "bm2cp")
 SENSOR_ROWS = ("both,nearby=both", "camera,nearby=lidar", "camera,nearby=both", "lidar,nearby=lidar",
                "lidar,nearby=both", "both,nearby=camera", "both,nearby=lidar")
 NOISE = ("0.2", "0.4", "0.6")
