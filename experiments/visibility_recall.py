@@ -40,7 +40,7 @@ def _main(argv: list[str] | None) -> int:
     p.add_argument("--iou", type=float, default=0.5, help="BEV IoU a detection needs (default 0.5)")
     p.add_argument("--score", type=float, default=0.2, help="score a detection needs (default 0.2)")
     p.add_argument("--min-points", type=int, default=5, help="points that make a box seen (default 5)")
-    args = p.parse_args(argv)
+    args = p.parse_intermixed_args(argv)  # files, overrides and options in any order
     overrides = [i for i in args.items if "=" in i]
     paths = [Path(i) for i in args.items if "=" not in i]
     if not paths:
