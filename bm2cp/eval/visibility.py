@@ -5,7 +5,7 @@ points are in the ego frame already; a collaborator's points are moved there wit
 (``sample.to_ego_clean``, the frame the GT is in), so noise settings do not change who sees what. Boxes seen by
 the ego and a collaborator are further split by the relative yaw of the two agents (the largest over the
 collaborators that see the box). A warp rotates where features lie but not what the channels mean, which
-were learned in the sender's frame; a parameter-free fusion such as element-wise max cannot reconcile
+were learned in the sender's frame; a parameter-free fusion such as element-wise max may not reconcile
 channels from views about 90 degrees apart, and this split shows whether that costs detections.
 """
 
