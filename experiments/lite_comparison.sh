@@ -53,7 +53,7 @@ for d in none ego; do  # cooperative depth switched off at evaluation time (the 
 done
 "$(dirname "$BM2CP")/python" experiments/comm_sweep.py "$RUNS/where2comm" "data.root=$DATA" \
   --out "$RUNS/results/where2comm_sweep" \
-  --values 0.01 0.02 0.03 0.035 0.04 0.045 0.05 0.06 0.07 0.08 0.1 0.2 | tee "$RUNS/results/where2comm_sweep.md"
+  --values 0.01 0.02 0.03 0.05 0.07 0.1 0.15 0.2 0.3 | tee "$RUNS/results/where2comm_sweep.md"
 W2C=$(awk '/^value:/{print $2}' "$RUNS/results/where2comm_sweep/chosen.yaml")  # chosen on validation
 # BM2CP's bandwidth knob: the hybrid cells' threshold of the preference map (paper: 0, every hybrid cell sent)
 "$(dirname "$BM2CP")/python" experiments/comm_sweep.py "$RUNS/bm2cp" "data.root=$DATA" \
