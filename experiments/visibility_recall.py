@@ -19,8 +19,9 @@ from pathlib import Path
 import numpy as np
 
 from bm2cp.engine.builders import build_dataset
-from bm2cp.errors import BM2CPError
+from bm2cp.engine.evaluation import frame_id
 from bm2cp.engine.experiment import load_experiment
+from bm2cp.errors import BM2CPError
 from bm2cp.eval.predictions import load_predictions
 from bm2cp.eval.visibility import box_visibility, group_recall, table_header, table_row, totals_row
 
@@ -52,31 +53,32 @@ def _main(argv: list[str] | None) -> int:
     split = splits.pop()
     cfg = load_experiment(args.run / "config.yaml", overrides)
     dataset = build_dataset(cfg, split, training=False, modalities="lidar")
-    position = {f"{split}/{s}/{t:06d}": k for k, (s, t) in enumerate(dataset.frames)}
+    position = {frame_id(split, s, t): k for k, (s, t) in enumerate(dataset.frames)}
 
     wanted = sorted({f.frame_id for s in sets for f in s.frames})
     unknown = [i for i in wanted if i not in position]
     if unknown:
         p.error(f"{paths[0]}: frame {unknown[0]!r} (and {len(unknown) - 1} more) is not in split {split!r} "
                 f"of {cfg.data.dataset_root}")
-    samples = {i: dataset[position[i]] for i in wanted}
-    visibility = {i: box_visibility(s, min_points=args.min_points) for i, s in samples.items()}
+    gt_boxes, visibility = {}, {}
+    for i in wanted:  # one pass over the data; only the GT and the counts are kept, not the point clouds
+        sample = dataset[position[i]]
+        gt_boxes[i] = np.asarray(sample.gt_boxes).reshape(-1, 7)
+        visibility[i] = box_visibility(sample, min_points=args.min_points)
 
     print(f"Recall (%) at BEV IoU {args.iou}, score > {args.score}; a box is seen with >= {args.min_points} "
           f"LiDAR points of an agent ({split} split of {cfg.data.dataset_root})\n")
     print(table_header())
-    total = None
     for path, s in zip(paths, sets):
         for f in s.frames:
-            gt = np.asarray(samples[f.frame_id].gt_boxes).reshape(-1, 7)
+            gt = gt_boxes[f.frame_id]
             if gt.shape != f.gt_boxes.shape or not np.allclose(gt, f.gt_boxes, atol=1e-4):
                 p.error(f"{path}: frame {f.frame_id!r} has GT that differs from the dataset's "
                         f"({len(f.gt_boxes)} boxes against {len(gt)}); was it written with other data settings?")
         r = group_recall(((f.pred_boxes, f.pred_scores, f.gt_boxes, visibility[f.frame_id]) for f in s.frames),
                          iou_threshold=args.iou, score_threshold=args.score, min_points=args.min_points)
-        total = r
         print(table_row(path.stem, r))
-    print(totals_row(total))
+    print(totals_row(r))  # every file has the same GT (checked above)
     return 0
 
 

@@ -57,9 +57,14 @@ def score_frames(frames: Sequence[FrameResult], cfg: EvalConfig) -> Scores:
     return Scores(result=evaluator.evaluate(), mean_value_elements=mean_values)
 
 
+def frame_id(split: str, scenario: str, timestamp: int) -> str:
+    """``split/scenario/timestamp``: the predictions file's name of a frame (before any ``/ego<id>``)."""
+    return f"{split}/{scenario}/{timestamp:06d}"
+
+
 def frame_ids(frames: Sequence[FrameResult], split: str) -> list[str]:
-    """``split/scenario/timestamp`` (the predictions file's naming), plus ``/ego<id>`` where a frame repeats."""
-    base = [f"{split}/{f.scenario}/{f.timestamp:06d}" for f in frames]
+    """:func:`frame_id` of each frame, plus ``/ego<id>`` where a frame repeats."""
+    base = [frame_id(split, f.scenario, f.timestamp) for f in frames]
     counts: dict[str, int] = {}
     for b in base:
         counts[b] = counts.get(b, 0) + 1

@@ -94,9 +94,8 @@ class GroupRecall:
 
     @staticmethod
     def empty() -> "GroupRecall":
-        z = np.zeros(len(GROUPS), dtype=np.int64)
-        y = np.zeros(len(YAW_BINS), dtype=np.int64)
-        return GroupRecall(z.copy(), z.copy(), y.copy(), y.copy())
+        g, y = len(GROUPS), len(YAW_BINS)
+        return GroupRecall(*(np.zeros(n, dtype=np.int64) for n in (g, g, y, y)))
 
     def add(self, hit: np.ndarray, visibility: BoxVisibility, *, min_points: int = 5) -> None:
         g = visibility.groups(min_points)

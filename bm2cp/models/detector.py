@@ -46,6 +46,8 @@ from bm2cp.models.parts import (
 )
 
 ShareLevel = Literal["none", "points", "features", "boxes"]
+ConfidenceInput = Literal["features", "fused_alone"]
+CONFIDENCE_INPUTS: tuple[str, ...] = ("features", "fused_alone")
 
 
 def select_agents(batch: Batch, index: Sequence[int]) -> Batch:
@@ -102,11 +104,11 @@ class CollaborativeDetector(nn.Module):
         communication: Communication | None = None,
         fusion: CollabFusion | None = None,
         aux_loss: AuxiliaryLoss | None = None,
-        confidence_input: Literal["features", "fused_alone"] = "features",
+        confidence_input: ConfidenceInput = "features",
     ) -> None:
         super().__init__()
-        if confidence_input not in ("features", "fused_alone"):
-            raise ValueError(f"confidence_input must be 'features' or 'fused_alone', got {confidence_input!r}")
+        if confidence_input not in CONFIDENCE_INPUTS:
+            raise ValueError(f"confidence_input must be one of {CONFIDENCE_INPUTS}, got {confidence_input!r}")
         if lidar_encoder is None and camera_encoder is None:
             raise ValueError("a detector needs a LiDAR or a camera encoder")
         if lidar_encoder is not None and camera_encoder is not None and modal_fusion is None:

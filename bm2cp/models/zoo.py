@@ -24,7 +24,7 @@ from bm2cp.models.backbones.resnet_bev import ResNetBEVBackbone
 from bm2cp.models.comm.dense import DenseCommunication
 from bm2cp.models.comm.where2comm import Where2commCommunication
 from bm2cp.models.config import DetectorConfig, detector_config
-from bm2cp.models.detector import CollaborativeDetector, ShareLevel
+from bm2cp.models.detector import CONFIDENCE_INPUTS, CollaborativeDetector, ShareLevel
 from bm2cp.models.fusion.attention import AttentionFusion
 from bm2cp.models.fusion.collab import ConcatFusion, MaxFusion
 from bm2cp.models.heads.anchor_head import AnchorHead
@@ -118,9 +118,10 @@ def pointpillars(
     share: ShareLevel,
     communication: Callable[[DetectorConfig], Communication] | None = None,
     fusion: Callable[[DetectorConfig, int], CollabFusion] | None = None,
-    confidence_input: str = "features",
+    confidence_from_config: bool = False,
 ) -> CollaborativeDetector:
-    """A PointPillars detector with the given collaboration parts."""
+    """A PointPillars detector with the given collaboration parts (``confidence_from_config``: the
+    communication's confidence maps are scored as ``comm.confidence_input`` says; else on the raw maps)."""
     cfg = detector_config(params)
     encoder = pillar_encoder(cfg)
     backbone = bev_backbone(cfg, in_channels=encoder.out_channels)
@@ -130,10 +131,13 @@ def pointpillars(
         fuse = None if fusion is None else fusion(cfg, c)
     except ValueError as exc:
         raise ConfigError(f"fusion: {exc}") from None
+    confidence = cfg.comm.confidence_input if confidence_from_config else "features"
+    if confidence not in CONFIDENCE_INPUTS:
+        raise ConfigError(f"comm.confidence_input: must be one of {CONFIDENCE_INPUTS}, got {confidence!r}")
     return CollaborativeDetector(
         lidar_encoder=encoder, backbone=backbone, head=anchor_head(cfg, in_channels=c, grid=head_grid),
         share=share, communication=None if communication is None else communication(cfg), fusion=fuse,
-        confidence_input=confidence_input,
+        confidence_input=confidence,
     )
 
 
@@ -181,10 +185,6 @@ def attention(params: dict[str, Any]) -> CollaborativeDetector:
 @register("where2comm")
 def where2comm(params: dict[str, Any]) -> CollaborativeDetector:
     """Where2comm: confidence-selected sparse BEV cells, attention fusion."""
-    cfg = detector_config(params)
-    if cfg.comm.confidence_input not in ("features", "fused_alone"):
-        raise ConfigError(f"comm.confidence_input: must be 'features' or 'fused_alone', got "
-                          f"{cfg.comm.confidence_input!r}")
     return pointpillars(params, share="features", communication=where2comm_communication,
                         fusion=lambda cfg, c: AttentionFusion(channels=c, heads=cfg.fusion.attention_heads),
-                        confidence_input=cfg.comm.confidence_input)
+                        confidence_from_config=True)
