@@ -27,7 +27,7 @@ optim:
   weight_decay: 0.0001
   schedule: cosine         # warm-up + cosine: converges within the fixed CPU budget
   warmup_epochs: 0.5
-  epochs: 6
+  epochs: 12         # no_fusion reaches its validation plateau at about 12 (the 6-epoch table was short of it)
   batch_size: 2
   grad_clip: 10.0
 eval:
