@@ -5,6 +5,18 @@ transposed conv to a common resolution and concatenated, then an optional shrink
 ReLU, as OpenCOOD's ``DownsampleConv``). Field configuration: layers [3, 4, 5], strides [2, 2, 2], filters
 [64, 128, 256], upsample strides [1, 2, 4] to 128 each (384), shrink 384 -> 256 with 3x3 convs: output
 stride 2 of the pillar grid.
+
+Centred upsampling (our choice, differs from OpenCOOD): a 3x3 stride-2 conv (padding 1) centres output cell i
+on input cell 2i, so a stage of cumulative stride S holds cell i's feature at the centre of input cell S*i, not
+at the middle of the S input cells it nominally covers. OpenCOOD's ``ConvTranspose2d(k=u, s=u)`` then paints
+it over the u output cells to the right/below of that point: the stage lands (S/2 - 1/2) input cells up-left
+of where the map says it is (0.4 m and 1.2 m for the lite stages 2 and 3). The ego learns to live with a
+fixed offset, but a collaborator's offset turns with its heading once its map is warped into the ego frame,
+so the views of one car disagree by up to twice the offset. Here the transposed conv has kernel 2u - 1,
+padding u - 1 and output padding u - 1: its taps reach u - 1 output cells to both sides of the point the
+feature belongs to, so it can interpolate symmetrically (it holds the k = u taps as a subset). With an output
+stride of 1 (lite) every stage is then centred exactly; with output stride T > 1 (full) all stages share one
+offset of half an input cell (T = 2: 0.2 m up-left), which an odd-kernel stride-2 conv cannot avoid.
 """
 
 from __future__ import annotations
@@ -20,6 +32,11 @@ from bm2cp.models.parts import AgentFeatures, BEVBackbone
 
 def _bn(c: int, momentum: float) -> nn.BatchNorm2d:
     return nn.BatchNorm2d(c, eps=1e-3, momentum=momentum)
+
+
+def _centred_upsample(c_in: int, c_out: int, u: int) -> nn.ConvTranspose2d:
+    """x u transposed conv whose taps are symmetric about each input cell's own position (see module doc)."""
+    return nn.ConvTranspose2d(c_in, c_out, 2 * u - 1, stride=u, padding=u - 1, output_padding=u - 1, bias=False)
 
 
 class BasicBlock(nn.Module):
@@ -83,6 +100,7 @@ class ResNetBEVBackbone(BEVBackbone):
         if len(set(out_strides)) != 1:
             raise ValueError(f"stages do not meet at one resolution: output strides {out_strides}")
         self.stride = out_strides[0]
+        self.upsample_filters = tuple(int(c) for c in upsample_filters)  # channel blocks of the concatenated map
         self.stages = nn.ModuleList()
         self.deblocks = nn.ModuleList()
         c = in_channels
@@ -91,7 +109,7 @@ class ResNetBEVBackbone(BEVBackbone):
             blocks += [BasicBlock(c_in=f, c_out=f, stride=1, bn_momentum=bn_momentum) for _ in range(nb - 1)]
             self.stages.append(nn.Sequential(*blocks))
             self.deblocks.append(
-                nn.Sequential(nn.ConvTranspose2d(f, uf, u, stride=u, bias=False), _bn(uf, bn_momentum), nn.ReLU(inplace=True))
+                nn.Sequential(_centred_upsample(f, uf, u), _bn(uf, bn_momentum), nn.ReLU(inplace=True))
             )
             c = f
         c_cat = sum(upsample_filters)
