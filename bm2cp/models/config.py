@@ -44,6 +44,8 @@ class PillarConfig:
 
 @dataclass(kw_only=True)
 class BackboneConfig:
+    """``upsample``: ``centred`` transposed convs (default) or OpenCOOD's ``corner`` ones (see ResNetBEVBackbone)."""
+
     layers: list[int] = field(default_factory=lambda: [3, 4, 5])
     strides: list[int] = field(default_factory=lambda: [2, 2, 2])
     filters: list[int] = field(default_factory=lambda: [64, 128, 256])
@@ -51,6 +53,7 @@ class BackboneConfig:
     upsample_filters: list[int] = field(default_factory=lambda: [128, 128, 128])
     shrink_channels: int | None = 256
     shrink_kernel: int = 3
+    upsample: Literal["centred", "corner"] = "centred"
 
 
 @dataclass(kw_only=True)

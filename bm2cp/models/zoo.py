@@ -87,6 +87,7 @@ def bev_backbone(cfg: DetectorConfig, *, in_channels: int) -> ResNetBEVBackbone:
             in_channels=in_channels, layers=b.layers, strides=b.strides, filters=b.filters,
             upsample_strides=b.upsample_strides, upsample_filters=b.upsample_filters,
             shrink_channels=b.shrink_channels, shrink_kernel=b.shrink_kernel, bn_momentum=cfg.bn_momentum,
+            upsample=b.upsample,
         )
     except ValueError as exc:
         raise ConfigError(f"backbone: {exc}") from None

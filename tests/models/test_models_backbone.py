@@ -59,3 +59,20 @@ def test_full_stages_share_one_offset(y0, x0):
                                                upsample_filters=(1, 1, 1), shrink_channels=None))
     for cy, cx in _stage_centroids(net, n=128, y0=y0, x0=x0, sigma=6.0):
         assert cy == pytest.approx(y0 / 2, abs=1e-3) and cx == pytest.approx(x0 / 2, abs=1e-3)
+
+
+def test_corner_upsampling_shifts_stages_by_half_their_stride():
+    # OpenCOOD's kernel-u transposed convs (kept for older weights): a stride-S stage shows up (S - 1) / 2 cells
+    # further along +y and +x than its input, the offset that turns with a collaborator's heading after the warp
+    net = _linear_box_filter(ResNetBEVBackbone(in_channels=1, layers=(1, 1, 1), strides=(1, 2, 2),
+                                               filters=(2, 2, 2), upsample_strides=(1, 2, 4),
+                                               upsample_filters=(1, 1, 1), shrink_channels=None,
+                                               upsample="corner"))
+    for (cy, cx), stride in zip(_stage_centroids(net, n=64, y0=32.0, x0=30.0, sigma=3.0), (1, 2, 4)):
+        assert cy - 32.0 == pytest.approx((stride - 1) / 2, abs=1e-3)
+        assert cx - 30.0 == pytest.approx((stride - 1) / 2, abs=1e-3)
+
+
+def test_unknown_upsample_mode_is_refused():
+    with pytest.raises(ValueError, match="upsample"):
+        ResNetBEVBackbone(in_channels=1, upsample="bilinear")  # type: ignore[arg-type]

@@ -19,6 +19,7 @@ backbone:
   upsample_filters: [128, 128, 128]
   shrink_channels: 256     # 384 -> 256, two 3x3 convs; head and fusion at stride 2 (0.8 m, 352 x 96)
   shrink_kernel: 3
+  upsample: centred   # transposed convs centred on each stage cell (ResNetBEVBackbone); corner = OpenCOOD's
 head:
   anchor_size: [3.9, 1.6, 1.56]
   anchor_z: -1.0

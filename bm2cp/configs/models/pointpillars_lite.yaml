@@ -19,6 +19,7 @@ backbone:
   upsample_filters: [32, 32, 32]
   shrink_channels: null
   shrink_kernel: 3
+  upsample: centred   # transposed convs centred on each stage cell (ResNetBEVBackbone); corner = OpenCOOD's
 head:
   anchor_size: [3.9, 1.6, 1.56]
   anchor_z: -1.0

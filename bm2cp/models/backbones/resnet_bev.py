@@ -9,19 +9,19 @@ stride 2 of the pillar grid.
 Centred upsampling (our choice, differs from OpenCOOD): a 3x3 stride-2 conv (padding 1) centres output cell i
 on input cell 2i, so a stage of cumulative stride S holds cell i's feature at the centre of input cell S*i, not
 at the middle of the S input cells it nominally covers. OpenCOOD's ``ConvTranspose2d(k=u, s=u)`` then paints
-it over the u output cells to the right/below of that point: the stage lands (S/2 - 1/2) input cells up-left
-of where the map says it is (0.4 m and 1.2 m for the lite stages 2 and 3). The ego learns to live with a
-fixed offset, but a collaborator's offset turns with its heading once its map is warped into the ego frame,
-so the views of one car disagree by up to twice the offset. Here the transposed conv has kernel 2u - 1,
-padding u - 1 and output padding u - 1: its taps reach u - 1 output cells to both sides of the point the
-feature belongs to, so it can interpolate symmetrically (it holds the k = u taps as a subset). With an output
-stride of 1 (lite) every stage is then centred exactly; with output stride T > 1 (full) all stages share one
-offset of half an input cell (T = 2: 0.2 m up-left), which an odd-kernel stride-2 conv cannot avoid.
+it over the u output cells that follow that point: the map shows the stage (S - 1) / 2 input cells further
+along +x and +y than where it belongs (0.4 m and 1.2 m for the lite stages 2 and 3). The ego learns to live
+with a fixed offset, but a collaborator's offset turns with its heading once its map is warped into the ego
+frame, so the views of one car disagree by up to twice the offset. Here the transposed conv has kernel
+2u - 1, padding u - 1 and output padding u - 1: its taps reach u - 1 output cells to both sides of the point
+the feature belongs to, so it can interpolate symmetrically (it holds the k = u taps as a subset). With an
+output stride of 1 (lite) every stage is then centred exactly; with output stride T > 1 (full) all stages
+share one offset of half an input cell (T = 2: 0.2 m), which an odd-kernel stride-2 conv cannot avoid.
 """
 
 from __future__ import annotations
 
-from typing import Sequence
+from typing import Literal, Sequence
 
 import torch
 import torch.nn.functional as F
@@ -34,8 +34,14 @@ def _bn(c: int, momentum: float) -> nn.BatchNorm2d:
     return nn.BatchNorm2d(c, eps=1e-3, momentum=momentum)
 
 
-def _centred_upsample(c_in: int, c_out: int, u: int) -> nn.ConvTranspose2d:
-    """x u transposed conv whose taps are symmetric about each input cell's own position (see module doc)."""
+Upsample = Literal["centred", "corner"]
+
+
+def _upsample(c_in: int, c_out: int, u: int, mode: Upsample) -> nn.ConvTranspose2d:
+    """x u transposed conv: ``centred`` taps symmetric about each input cell's own position (see module doc),
+    ``corner`` OpenCOOD's k = u (kept to load weights trained with it)."""
+    if mode == "corner":
+        return nn.ConvTranspose2d(c_in, c_out, u, stride=u, bias=False)
     return nn.ConvTranspose2d(c_in, c_out, 2 * u - 1, stride=u, padding=u - 1, output_padding=u - 1, bias=False)
 
 
@@ -72,6 +78,7 @@ class ResNetBEVBackbone(BEVBackbone):
         shrink_kernel: kernel of the shrink header's convs (3 in the field's configuration).
         bn_momentum: BatchNorm running-statistics momentum (the field's 0.01 suits long GPU schedules; short
             CPU runs use PyTorch's 0.1 so that evaluation-mode statistics catch up within a few hundred steps).
+        upsample: ``centred`` (default) or ``corner`` (OpenCOOD's kernel-u transposed convs; see module doc).
     """
 
     def __init__(
@@ -86,11 +93,14 @@ class ResNetBEVBackbone(BEVBackbone):
         shrink_channels: int | None = 256,
         shrink_kernel: int = 3,
         bn_momentum: float = 0.01,
+        upsample: Upsample = "centred",
     ) -> None:
         super().__init__()
         n = len(layers)
         if not (len(strides) == len(filters) == len(upsample_strides) == len(upsample_filters) == n):
             raise ValueError("layers, strides, filters, upsample_strides, upsample_filters need equal lengths")
+        if upsample not in ("centred", "corner"):
+            raise ValueError(f"upsample must be 'centred' or 'corner', not {upsample!r}")
         cum, out_strides = 1, []
         for s, u in zip(strides, upsample_strides):
             cum *= s
@@ -109,7 +119,7 @@ class ResNetBEVBackbone(BEVBackbone):
             blocks += [BasicBlock(c_in=f, c_out=f, stride=1, bn_momentum=bn_momentum) for _ in range(nb - 1)]
             self.stages.append(nn.Sequential(*blocks))
             self.deblocks.append(
-                nn.Sequential(_centred_upsample(f, uf, u), _bn(uf, bn_momentum), nn.ReLU(inplace=True))
+                nn.Sequential(_upsample(f, uf, u, upsample), _bn(uf, bn_momentum), nn.ReLU(inplace=True))
             )
             c = f
         c_cat = sum(upsample_filters)
