@@ -24,9 +24,11 @@ def _linear_box_filter(backbone: ResNetBEVBackbone) -> ResNetBEVBackbone:
     return backbone.double().eval()
 
 
-def _stage_centroids(backbone: ResNetBEVBackbone, *, n: int, y0: float, x0: float, sigma: float) -> list[tuple[float, float]]:
+def _stage_centroids(backbone: ResNetBEVBackbone, *, n: int, y0: float, x0: float,
+                     sigma: float) -> list[tuple[float, float]]:
     """Centroid (row, column, in output-cell indices) of each stage's block for a blob centred on (y0, x0)."""
-    ys, xs = torch.meshgrid(torch.arange(n, dtype=torch.float64), torch.arange(n, dtype=torch.float64), indexing="ij")
+    axis = torch.arange(n, dtype=torch.float64)
+    ys, xs = torch.meshgrid(axis, axis, indexing="ij")
     x = torch.exp(-((ys - y0) ** 2 + (xs - x0) ** 2) / (2 * sigma**2))[None, None]
     with torch.no_grad():
         out = backbone.forward_maps(x)[0]
