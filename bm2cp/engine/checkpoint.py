@@ -149,6 +149,9 @@ def load_model_weights(model: torch.nn.Module, path: str | Path, *, model_name: 
     if problem:
         trained = meta.get("model", "?")
         which = f" (checkpoint model {trained!r}, asked for {model_name!r})" if model_name else ""
+        if any(".deblocks." in k and k in own and tuple(own[k].shape) != tuple(v.shape) for k, v in weights.items()):
+            problem += ("; the backbone's transposed-conv kernels differ: weights trained before the centred "
+                        "upsampling of 2026-12-16 load with model.params.backbone.upsample=corner")
         raise CheckpointError(f"{p}: checkpoint does not fit the model{which}: {problem}")
     device = next((t.device for t in own.values()), torch.device("cpu"))
     model.load_state_dict({k: v.to(device) for k, v in weights.items()}, strict=True)

@@ -108,3 +108,18 @@ def test_checkpoint_pruning_keeps_best(tmp_path):
     assert [d.name for d in mgr.step_dirs()] == ["step-00000001", "step-00000003"]
     assert mgr.best() == first and mgr.last().name == "step-00000003"
     assert not list(tmp_path.glob(".tmp-*"))
+
+
+def test_old_upsampling_checkpoint_names_the_fix(tmp_path):
+    from safetensors.torch import save_file
+
+    from bm2cp.engine.checkpoint import FORMAT
+    from bm2cp.models.zoo import build_model
+
+    old = build_model("no_fusion", {"scale": "lite", "backbone": {"upsample": "corner"}})
+    path = tmp_path / "model.safetensors"
+    save_file({k: v.contiguous() for k, v in old.state_dict().items()}, str(path),
+              metadata={"format": FORMAT, "model": "no_fusion"})
+    with pytest.raises(CheckpointError, match="backbone.upsample=corner"):
+        load_model_weights(build_model("no_fusion", {"scale": "lite"}), path, model_name="no_fusion")
+    load_model_weights(old, path, model_name="no_fusion")
