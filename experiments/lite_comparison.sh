@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Reproduces the lite comparison tables of the README: simulate the synthetic opv2v-lite data, train every method
-# with the packaged lite schedule (6 epochs, warm-up + cosine) on one CPU thread each (two lanes in parallel on
+# with the packaged lite schedule (12 epochs, warm-up + cosine) on one CPU thread each (two lanes in parallel on
 # a 2-core machine), evaluate on the test split, then BM2CP's missing-sensor rows, the localization-noise rows
 # (with and without pose correction) and the bandwidth sweeps of Where2comm (operating point chosen on validation)
 # and BM2CP.
@@ -8,9 +8,9 @@
 #   experiments/lite_comparison.sh [DATA_DIR] [RUNS_DIR] [KEY=VALUE ...]
 #
 # Defaults: data/opv2v-lite runs/lite. KEY=VALUE overrides go to every `bm2cp train`: the README's table uses
-# none (the packaged 6 epochs); the earlier 3-epoch table used optim.epochs=3. Late fusion is the no_fusion
-# detector with boxes sent (`--fusion late`). Training and the sweeps resume: rerun the script after an
-# interruption.
+# none (the packaged 12 epochs); the earlier tables used optim.epochs=6 and optim.epochs=3 (with the backbone's
+# older upsampling, model.params.backbone.upsample=corner). Late fusion is the no_fusion detector with boxes
+# sent (`--fusion late`). Training and the sweeps resume: rerun the script after an interruption.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 DATA=${1:-data/opv2v-lite}
