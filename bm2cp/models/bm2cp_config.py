@@ -60,8 +60,15 @@ class ModalSettings:
 
 @dataclass(kw_only=True)
 class PreferenceSettings:
-    """Preference-map thresholds (paper: 0 for hybrid cells, 0.5 otherwise and for agents without hybrid cells)."""
+    """Preference-map thresholds (paper: 0 for hybrid cells, 0.5 otherwise and for agents without hybrid cells).
 
+    ``confidence_input``: which maps the head scores for the importance map, ``fused_alone`` (each agent's map
+    through the collaborative fusion on its own, what the head is trained on) or ``features`` (the raw map).
+    The release's attention has no learned projections, so there the two are the same map; ours has them. The
+    packaged 6-epoch weights were trained with ``features``.
+    """
+
+    confidence_input: Literal["fused_alone", "features"] = "fused_alone"
     hybrid_threshold: float = 0.0
     lidar_threshold: float = 0.5
     camera_threshold: float = 0.5

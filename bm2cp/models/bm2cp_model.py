@@ -8,8 +8,8 @@ Composition (a :class:`CollaborativeDetector` with ``share="features"``)::
        depth messages between agents)                                          mask, sparse BEV messages)
       ─ receive + warp into the ego frame ─ AttentionFusion / MaxFusion / ConcatFusion ─ AnchorHead
 
-The importance map of the preference mask is the shared detection head applied to every agent's own BEV (sigmoid,
-max over anchors). The loss is the head's detection loss on the fused ego map plus the depth classification loss
+The importance map of the preference mask is the shared detection head (sigmoid, max over anchors) applied to
+every agent's BEV fused alone (``preference.confidence_input``, see :class:`PreferenceSettings`). The loss is the head's detection loss on the fused ego map plus the depth classification loss
 (:class:`DepthLoss`). Every agent, ego or not, may lack its camera or its LiDAR: the parts take identity paths
 for what exists, so the same weights run every sensor combination without fine-tuning.
 
@@ -87,6 +87,7 @@ def build_bm2cp_from_config(cfg: BM2CPConfig) -> CollaborativeDetector:
         communication=comm,
         fusion=fusion,
         aux_loss=DepthLoss(weight=cam_cfg.depth_loss_weight) if use_depth_loss else None,
+        confidence_input=p.confidence_input,
     )
 
 

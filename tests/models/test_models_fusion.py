@@ -210,10 +210,15 @@ def test_late_merge_moves_received_boxes_into_the_ego_frame():
     assert torch.allclose(out.scores, torch.tensor([0.9, 0.5]))
 
 
+TINY_CAMERA = {"camera": {"widths": [8, 16, 16], "head_channels": 16, "num_bins": 12}}
+
+
 @pytest.mark.parametrize("source", ["fused_alone", "features"])
-def test_where2comm_confidence_input(source, tiny_batch):
+@pytest.mark.parametrize("name,extra", [("where2comm", {}), ("bm2cp", TINY_CAMERA)])
+def test_confidence_input(name, extra, source, tiny_batch):
     torch.manual_seed(0)
-    model = build_model("where2comm", {**TINY, "comm": {"confidence_input": source}}).eval()
+    section = "preference" if name == "bm2cp" else "comm"
+    model = build_model(name, {**TINY, **extra, section: {"confidence_input": source}}).eval()
     with torch.no_grad():  # make the attention's residual branch matter, as after training
         model.fusion.attention.out.weight.mul_(20.0)
     seen = {}
@@ -236,6 +241,7 @@ def test_where2comm_confidence_input(source, tiny_batch):
     assert not torch.allclose(seen["confidence"], other, atol=1e-3)
 
 
-def test_where2comm_confidence_input_is_checked():
+@pytest.mark.parametrize("name,section", [("where2comm", "comm"), ("bm2cp", "preference")])
+def test_confidence_input_is_checked(name, section):
     with pytest.raises(ConfigError, match="confidence_input"):
-        build_model("where2comm", {**TINY, "comm": {"confidence_input": "head"}})
+        build_model(name, {**TINY, section: {"confidence_input": "head"}})

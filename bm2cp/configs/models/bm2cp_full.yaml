@@ -22,6 +22,7 @@ modal:
   token_grid: [8, 32]      # LiDAR tokens of 24 x 22 pillars
   filter_threshold: 0.5
 preference:
+  confidence_input: fused_alone   # the head scores each agent's map fused alone (PreferenceSettings)
   hybrid_threshold: 0.0
   lidar_threshold: 0.5
   camera_threshold: 0.5

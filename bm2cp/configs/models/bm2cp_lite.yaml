@@ -21,6 +21,7 @@ modal:
   token_grid: [8, 16]      # LiDAR tokens of 8 x 8 cells
   filter_threshold: 0.5
 preference:
+  confidence_input: fused_alone   # the head scores each agent's map fused alone (PreferenceSettings)
   hybrid_threshold: 0.0
   lidar_threshold: 0.5
   camera_threshold: 0.5
