@@ -9,9 +9,10 @@ Composition (a :class:`CollaborativeDetector` with ``share="features"``)::
       ─ receive + warp into the ego frame ─ AttentionFusion / MaxFusion / ConcatFusion ─ AnchorHead
 
 The importance map of the preference mask is the shared detection head (sigmoid, max over anchors) applied to
-every agent's BEV fused alone (``preference.confidence_input``, see :class:`PreferenceSettings`). The loss is the head's detection loss on the fused ego map plus the depth classification loss
-(:class:`DepthLoss`). Every agent, ego or not, may lack its camera or its LiDAR: the parts take identity paths
-for what exists, so the same weights run every sensor combination without fine-tuning.
+every agent's BEV fused alone (``preference.confidence_input``, see :class:`PreferenceSettings`). The loss is
+the head's detection loss on the fused ego map plus the depth classification loss (:class:`DepthLoss`). Every
+agent, ego or not, may lack its camera or its LiDAR: the parts take identity paths for what exists, so the same
+weights run every sensor combination without fine-tuning.
 
 ``params`` (see :mod:`bm2cp.models.bm2cp_config`): ``scale`` (lite | full) plus overrides, e.g.
 ``{"modal": {"strategy": "equal"}, "camera": {"depth_mode": "ego"}, "collab": {"strategy": "max"}}``. Named
