@@ -16,6 +16,7 @@ from typing import Any, Literal
 from bm2cp.config import config_from_dict, read_yaml_mapping
 from bm2cp.errors import ConfigError
 from bm2cp.models.config import CONFIG_DIR, SCALES, DetectorConfig, merge_params
+from bm2cp.models.detector import ConfidenceInput
 
 
 @dataclass(kw_only=True)
@@ -68,7 +69,7 @@ class PreferenceSettings:
     packaged 6-epoch weights were trained with ``features``.
     """
 
-    confidence_input: Literal["fused_alone", "features"] = "fused_alone"
+    confidence_input: ConfidenceInput = "fused_alone"
     hybrid_threshold: float = 0.0
     lidar_threshold: float = 0.5
     camera_threshold: float = 0.5

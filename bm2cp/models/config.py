@@ -15,6 +15,8 @@ from typing import Any, Literal
 
 from bm2cp.config import config_from_dict, read_yaml_mapping
 from bm2cp.errors import ConfigError
+from bm2cp.models.backbones.resnet_bev import Upsample
+from bm2cp.models.detector import ConfidenceInput
 from bm2cp.models.parts import BEVGridSpec
 
 CONFIG_DIR = Path(__file__).resolve().parent.parent / "configs" / "models"
@@ -53,7 +55,7 @@ class BackboneConfig:
     upsample_filters: list[int] = field(default_factory=lambda: [128, 128, 128])
     shrink_channels: int | None = 256
     shrink_kernel: int = 3
-    upsample: Literal["centred", "corner"] = "centred"
+    upsample: Upsample = "centred"
 
 
 @dataclass(kw_only=True)
@@ -91,7 +93,7 @@ class CommConfig:
     smooth_kernel: int = 5
     smooth_sigma: float = 1.0
     random_topk_train: bool = True
-    confidence_input: str = "fused_alone"
+    confidence_input: ConfidenceInput = "fused_alone"
 
 
 @dataclass(kw_only=True)

@@ -19,7 +19,7 @@
 
 from __future__ import annotations
 
-from typing import Literal, Sequence
+from typing import Literal, Sequence, get_args
 
 import torch
 from torch import nn
@@ -47,7 +47,7 @@ from bm2cp.models.parts import (
 
 ShareLevel = Literal["none", "points", "features", "boxes"]
 ConfidenceInput = Literal["features", "fused_alone"]
-CONFIDENCE_INPUTS: tuple[str, ...] = ("features", "fused_alone")
+CONFIDENCE_INPUTS: tuple[str, ...] = get_args(ConfidenceInput)
 
 
 def select_agents(batch: Batch, index: Sequence[int]) -> Batch:

@@ -24,7 +24,7 @@ from bm2cp.models.backbones.resnet_bev import ResNetBEVBackbone
 from bm2cp.models.comm.dense import DenseCommunication
 from bm2cp.models.comm.where2comm import Where2commCommunication
 from bm2cp.models.config import DetectorConfig, detector_config
-from bm2cp.models.detector import CONFIDENCE_INPUTS, CollaborativeDetector, ShareLevel
+from bm2cp.models.detector import CollaborativeDetector, ShareLevel
 from bm2cp.models.fusion.attention import AttentionFusion
 from bm2cp.models.fusion.collab import ConcatFusion, MaxFusion
 from bm2cp.models.heads.anchor_head import AnchorHead
@@ -132,9 +132,7 @@ def pointpillars(
         fuse = None if fusion is None else fusion(cfg, c)
     except ValueError as exc:
         raise ConfigError(f"fusion: {exc}") from None
-    confidence = cfg.comm.confidence_input if confidence_from_config else "features"
-    if confidence not in CONFIDENCE_INPUTS:
-        raise ConfigError(f"comm.confidence_input: must be one of {CONFIDENCE_INPUTS}, got {confidence!r}")
+    confidence = cfg.comm.confidence_input if confidence_from_config else "features"  # checked by its config type
     return CollaborativeDetector(
         lidar_encoder=encoder, backbone=backbone, head=anchor_head(cfg, in_channels=c, grid=head_grid),
         share=share, communication=None if communication is None else communication(cfg), fusion=fuse,

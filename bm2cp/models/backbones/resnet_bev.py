@@ -21,7 +21,7 @@ share one offset of half an input cell (T = 2: 0.2 m), which an odd-kernel strid
 
 from __future__ import annotations
 
-from typing import Literal, Sequence
+from typing import Literal, Sequence, get_args
 
 import torch
 import torch.nn.functional as F
@@ -99,8 +99,8 @@ class ResNetBEVBackbone(BEVBackbone):
         n = len(layers)
         if not (len(strides) == len(filters) == len(upsample_strides) == len(upsample_filters) == n):
             raise ValueError("layers, strides, filters, upsample_strides, upsample_filters need equal lengths")
-        if upsample not in ("centred", "corner"):
-            raise ValueError(f"upsample must be 'centred' or 'corner', not {upsample!r}")
+        if upsample not in get_args(Upsample):
+            raise ValueError(f"upsample must be one of {get_args(Upsample)}, not {upsample!r}")
         cum, out_strides = 1, []
         for s, u in zip(strides, upsample_strides):
             cum *= s
