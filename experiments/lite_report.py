@@ -6,8 +6,10 @@ Reads (each optional; a missing file is left out of its table and listed at the 
 ``<m>.yaml`` for every method and ``late.yaml``; ``bm2cp_sendall.yaml``; ``where2comm_sweep/`` and ``bm2cp_sweep/`` (``validate-<v>.yaml``,
 ``test-<v>.yaml``, ``chosen.yaml``); ``table2/ego=<s>,nearby=<s>.yaml``; ``depth_eval/<mode>.yaml``;
 ``noise/<m>-<std>.yaml``, ``noise/where2comm-<threshold>-<std>.yaml``; ``robust/<m>-<std>.yaml`` and
-``robust/bm2cp-all-<std>.yaml`` (``--pose-correction`` runs). AP is in percent; "log2 volume" is the paper's Comm
-(log2 of the feature values a frame's collaborators send to the ego); KiB counts everything sent to the ego.
+``robust/bm2cp-all-<std>.yaml`` (``--pose-correction`` runs). AP is in percent; "log2 L0" is the paper's Comm (Sec. 4.1:
+log2 of the non-zero feature values a frame's collaborators send to the ego, ``communication.log2_l0``);
+"log2 values" counts every sent feature value, zeros included (``log2_value_elements``); KiB counts everything
+sent to the ego. Results without an L0 count (written before it existed) show "n/a" there.
 """
 
 from __future__ import annotations
@@ -21,7 +23,7 @@ METHODS = ("no_fusion", "late", "early", "max", "concat", "attention", "where2co
 SENSOR_ROWS = ("both,nearby=both", "camera,nearby=lidar", "camera,nearby=both", "lidar,nearby=lidar",
                "lidar,nearby=both", "both,nearby=camera", "both,nearby=lidar")
 NOISE = ("0.2", "0.4", "0.6")
-HEAD = "| {} | AP@0.3 | AP@0.5 | AP@0.7 | log2 volume | KiB / frame |\n|---|---|---|---|---|---|"
+HEAD = "| {} | AP@0.3 | AP@0.5 | AP@0.7 | log2 values | log2 L0 (paper) | KiB / frame |\n" + "|---" * 7 + "|"
 
 
 class Results:
@@ -46,7 +48,13 @@ def ap(r: dict, iou: str) -> str:
 def row(label: str, r: dict, extra: str = "") -> str:
     comm = r.get("communication") or {}
     return (f"| {label} | {ap(r, '0.3')} | {ap(r, '0.5')} | {ap(r, '0.7')} | "
-            f"{comm.get('log2_value_elements') or 0.0:.2f} | {(comm.get('mean_bytes') or 0.0) / 1024:.1f} |{extra}")
+            f"{comm.get('log2_value_elements') or 0.0:.2f} | {l0(comm)} | "
+            f"{(comm.get('mean_bytes') or 0.0) / 1024:.1f} |{extra}")
+
+
+def l0(comm: dict) -> str:
+    """The paper's log2 L0 volume of a result's ``communication``; n/a for results without the count."""
+    return "n/a" if "log2_l0" not in comm else f"{comm['log2_l0'] or 0.0:.2f}"
 
 
 def sweep(res: Results, folder: str) -> tuple[list[str], str | None]:
@@ -90,7 +98,8 @@ def main(argv: list[str]) -> int:
                         ("BM2CP hybrid-cell threshold sweep (`model.params.preference.hybrid_threshold`)", b2c_rows)):
         if rows:
             print(f"\n## {title}\n\n* = chosen on validation (largest value within 1 AP@0.5 point of the best).\n")
-            print("| value | AP@0.3 | AP@0.5 | AP@0.7 | log2 volume | KiB / frame | val AP@0.5 |\n" + "|---" * 7 + "|")
+            print("| value | AP@0.3 | AP@0.5 | AP@0.7 | log2 values | log2 L0 (paper) | KiB / frame | val AP@0.5 |\n"
+                  + "|---" * 8 + "|")
             print("\n".join(rows))
 
     print("\n## Missing sensors (BM2CP weights, no fine-tuning)\n\n" + HEAD.format("ego / nearby"))

@@ -1,10 +1,11 @@
-"""One markdown table from `bm2cp eval` result files: AP@0.3/0.5/0.7 (percent), paper's log2 volume, bytes.
+"""One markdown table from `bm2cp eval` result files: AP@0.3/0.5/0.7 (percent), log2 volumes, bytes.
 
     .venv/bin/python experiments/results_table.py no_fusion=runs/lite/results/no_fusion.yaml \
         bm2cp=runs/lite/results/bm2cp.yaml ...
 
-Each argument is LABEL=FILE. The volume is the paper's Comm: log2 of the feature values a frame's
-collaborators send to the ego (0 when nothing is sent).
+Each argument is LABEL=FILE. Columns as experiments/lite_report.py: "log2 L0" is the paper's Comm (log2 of the
+non-zero feature values a frame's collaborators send to the ego, 0 when nothing is sent), "log2 values" counts
+every sent feature value, zeros included.
 """
 
 from __future__ import annotations

@@ -13,10 +13,12 @@ SCRIPT = Path(__file__).resolve().parents[1] / "experiments" / "lite_report.py"
 SWEEP = SCRIPT.with_name("comm_sweep.py")
 
 
-def _result(path: Path, ap: tuple[float, float, float], log2: float = 0.0, kib: float = 0.0, **extra) -> None:
+def _result(path: Path, ap: tuple[float, float, float], log2: float = 0.0, kib: float = 0.0,
+            l0: float | None = None, **extra) -> None:
+    """A result file; ``l0`` None leaves out the L0 count, as result files written before it."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    data = {"ap": {"0.3": ap[0], "0.5": ap[1], "0.7": ap[2]}, "noise_xy_std": 0.0,
-            "communication": {"log2_value_elements": log2, "mean_bytes": kib * 1024}, **extra}
+    comm = {"log2_value_elements": log2, "mean_bytes": kib * 1024, **({} if l0 is None else {"log2_l0": l0})}
+    data = {"ap": {"0.3": ap[0], "0.5": ap[1], "0.7": ap[2]}, "noise_xy_std": 0.0, "communication": comm, **extra}
     path.write_text(yaml.safe_dump(data))
 
 
@@ -27,9 +29,9 @@ def _report(root: Path) -> str:
 
 def test_report_rows_chosen_point_and_missing(tmp_path: Path) -> None:
     _result(tmp_path / "no_fusion.yaml", (0.5, 0.4, 0.1))
-    _result(tmp_path / "bm2cp.yaml", (0.7, 0.6, 0.3), log2=17.0, kib=512.0)
+    _result(tmp_path / "bm2cp.yaml", (0.7, 0.6, 0.3), log2=17.0, kib=512.0, l0=16.0)
     for v, val_ap in (("0.01", 0.50), ("0.05", 0.495), ("0.1", 0.40)):
-        _result(tmp_path / f"where2comm_sweep/test-{v}.yaml", (0.6, 0.5, 0.2), log2=20.0, kib=100.0)
+        _result(tmp_path / f"where2comm_sweep/test-{v}.yaml", (0.6, 0.5, 0.2), log2=20.0, kib=100.0, l0=19.0)
         _result(tmp_path / f"where2comm_sweep/validate-{v}.yaml", (0.6, val_ap, 0.2))
     (tmp_path / "where2comm_sweep/chosen.yaml").write_text(yaml.safe_dump({"value": 0.05}))
     _result(tmp_path / "robust/bm2cp-0.6.yaml", (0.7, 0.55, 0.25), noise_xy_std=0.6,
@@ -37,11 +39,12 @@ def test_report_rows_chosen_point_and_missing(tmp_path: Path) -> None:
                          "yaw_error_after_deg": 0.3})
 
     text = _report(tmp_path)
-    assert "| no_fusion | 50.00 | 40.00 | 10.00 | 0.00 | 0.0 |" in text
-    assert "| bm2cp | 70.00 | 60.00 | 30.00 | 17.00 | 512.0 |" in text
-    assert "| where2comm, threshold 0.05 (chosen on validation) | 60.00 | 50.00 | 20.00 | 20.00 | 100.0 |" in text
-    assert "| 0.05 * | 60.00 | 50.00 | 20.00 | 20.00 | 100.0 | 49.50 |" in text
-    assert "| 0.1 | 60.00 | 50.00 | 20.00 | 20.00 | 100.0 | 40.00 |" in text
+    assert "| AP@0.7 | log2 values | log2 L0 (paper) | KiB / frame |" in text
+    assert "| no_fusion | 50.00 | 40.00 | 10.00 | 0.00 | n/a | 0.0 |" in text
+    assert "| bm2cp | 70.00 | 60.00 | 30.00 | 17.00 | 16.00 | 512.0 |" in text
+    assert "| where2comm, threshold 0.05 (chosen on validation) | 60.00 | 50.00 | 20.00 | 20.00 | 19.00 | 100.0 |" in text
+    assert "| 0.05 * | 60.00 | 50.00 | 20.00 | 20.00 | 19.00 | 100.0 | 49.50 |" in text
+    assert "| 0.1 | 60.00 | 50.00 | 20.00 | 20.00 | 19.00 | 100.0 | 40.00 |" in text
     assert "| bm2cp-robust (LiDAR-only boxes) |  |  |  | 55.00 / 25.00 |" in text
     assert "| bm2cp-robust (LiDAR-only boxes) | 0.6 | 0.750 -> 0.400 | 0.500 -> 0.300 |" in text
     assert "Not found:" in text and "attention.yaml" in text

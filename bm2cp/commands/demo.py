@@ -6,13 +6,14 @@ Steps (each one a `bm2cp` subcommand, so every step can also be run by hand):
   3. `bm2cp visualize` draws one frame (BEV of all agents' points + GT boxes, camera images, depth);
   4. `bm2cp eval` of the packaged lite weights (bm2cp/pretrained, trained on other synthetic scenes; see the
      README there) on the new test split: AP@0.3/0.5/0.7 and communication volume per method;
-  5. `bm2cp train lite-METHOD` of a few methods from scratch on the new data (a short schedule by default;
-     resumes if interrupted), then `bm2cp eval` of each;
+  5. `bm2cp train lite-METHOD` of a few methods on the new data (a short schedule by default; resumes if
+     interrupted), then `bm2cp eval` of each. A method with packaged weights is fine-tuned from them
+     (``model.init_from``); ``--from-scratch`` starts every method from random weights;
   6. OUT/report.md: one table of all of it.
 
-The default sizes finish in a few minutes on 2 CPU cores. The models trained here see a few dozen frames for
-two epochs, so their AP stays near 0: they show the training loop working end to end, while the packaged
-weights show what a trained model does (use `--epochs`, `--scenarios` and `--frames` to train for real).
+The default sizes finish in a few minutes on 2 CPU cores. Fine-tuning for two epochs on a few dozen new frames
+adapts the packaged weights to the new scenes; from scratch, the same schedule leaves AP near 0 (it shows the
+training loop working end to end; use `--epochs`, `--scenarios` and `--frames` to train for real).
 """
 
 from __future__ import annotations
@@ -42,6 +43,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="scenarios per split for the simulator (default train=2,validate=1,test=1)")
     parser.add_argument("--frames", type=int, default=12, help="frames per scenario (default 12)")
     parser.add_argument("--epochs", type=int, default=2, help="training epochs per method (default 2)")
+    parser.add_argument("--from-scratch", action="store_true",
+                        help="train every method from random weights (default: fine-tune from packaged weights "
+                        "where they exist)")
     parser.add_argument("--seed", type=int, default=0, help="simulator and training seed (default 0)")
     parser.add_argument("--workers", type=int, default=1, help="simulator worker processes (default 1)")
 
@@ -55,6 +59,18 @@ def _step(title: str, argv: list[str]) -> None:
     print(f"== {title}: exit {rc} after {time.perf_counter() - start:.1f} s", flush=True)
     if rc not in (0,):
         raise ConfigError(f"demo step '{title}' failed with exit code {rc} (command: bm2cp {' '.join(argv)})")
+
+
+#: Fine-tuning runs at this fraction of the packaged schedule's peak learning rate, so that a couple of epochs
+#: on a few dozen frames adapt the trained weights instead of overwriting them.
+FINE_TUNE_LR_FACTOR = 0.1
+
+
+def _fine_tune_lr(method: str) -> float:
+    from bm2cp.commands.train import resolve_config
+    from bm2cp.engine.experiment import load_experiment
+
+    return FINE_TUNE_LR_FACTOR * load_experiment(resolve_config(f"lite-{method}")).optim.lr
 
 
 def _fmt(value: float | None, scale: float = 100.0, spec: str = ".2f") -> str:
@@ -89,13 +105,17 @@ def run(args: argparse.Namespace) -> int:
         rows.append((f"{method} (packaged weights)", read_yaml_mapping(result)))
     for method in methods:
         run_dir = out / "runs" / method
+        packaged = PRETRAINED / f"lite-{method}.safetensors"
+        init = [] if args.from_scratch or not packaged.is_file() else [f"model.init_from={packaged}",
+                                                                       f"optim.lr={_fine_tune_lr(method)}"]
         _step(f"train {method}", ["train", f"lite-{method}", f"data.root={data.resolve()}",
-                                  f"optim.epochs={args.epochs}", f"run.seed={args.seed}", "--out", str(run_dir),
-                                  "--resume"])
+                                  f"optim.epochs={args.epochs}", f"run.seed={args.seed}", *init, "--out",
+                                  str(run_dir), "--resume"])
         result = out / "results" / f"{method}.yaml"
         _step(f"eval {method}", ["eval", str(run_dir), "--split", "test", "--out", str(result),
                                  "--viz", "2"])
-        rows.append((f"{method} (trained here, {args.epochs} epochs)", read_yaml_mapping(result)))
+        how = "fine-tuned here from the packaged weights" if init else "trained here from scratch"
+        rows.append((f"{method} ({how}, {args.epochs} epochs)", read_yaml_mapping(result)))
     lines = ["# bm2cp demo report", "",
              f"Data: `{data}` (opv2v-lite, scenarios {args.scenarios}, {args.frames} frames each); "
              "test split. Packaged weights: see bm2cp/pretrained/README.md.", "",

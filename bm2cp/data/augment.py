@@ -74,6 +74,39 @@ def sample_augmentation(config: AugmentConfig, rng: np.random.Generator) -> np.n
     return similarity_matrix(flip=flip, rotation=rotation, scale=scale)
 
 
+def covering_range(pc_range: tuple[float, ...], config: AugmentConfig) -> tuple[float, ...]:
+    """The axis-aligned range holding every point that some ``G`` drawn from ``config`` maps into ``pc_range``.
+
+    A box whose corners all land inside ``pc_range`` after augmentation has all its corners inside this range
+    before it, so a label filter on this range loses nothing that the final ``pc_range`` filter (after the
+    augmentation) would keep. x, y: the rectangle's corners under ``Rz(-theta)`` for theta in
+    ``[-rotation_deg, rotation_deg]`` (extremes at the ends or where a coordinate's derivative vanishes),
+    mirrored in y when a flip can be drawn, divided by the scales; z: divided by the scales.
+    """
+    x0, y0, z0, x1, y1, z1 = (float(v) for v in pc_range)
+    t = math.radians(config.rotation_deg)
+    corners = np.array([[x0, y0], [x0, y1], [x1, y0], [x1, y1]])
+    angles = [-t, t]
+    for cx, cy in corners:  # d/dtheta of x and of y under Rz(-theta) vanish at these angles (mod pi)
+        for base in (math.atan2(cy, cx), math.atan2(-cx, cy)):
+            for k in range(-2, 3):
+                a = base + k * math.pi
+                if -t <= a <= t:
+                    angles.append(a)
+    pts = []
+    for a in angles:  # preimage under Rz(a): rotate by -a
+        c, s_ = math.cos(a), math.sin(a)
+        pts.append(corners @ np.array([[c, -s_], [s_, c]]))
+    xy = np.concatenate(pts)
+    if config.flip_prob > 0:
+        xy = np.concatenate([xy, xy * [1.0, -1.0]])
+    scales = [1.0 / config.scale_range[0], 1.0 / config.scale_range[1]]
+    out_lo = [min(float(xy[:, k].min()) * q for q in scales) for k in range(2)]
+    out_hi = [max(float(xy[:, k].max()) * q for q in scales) for k in range(2)]
+    z_lo, z_hi = min(z0 * q for q in scales), max(z1 * q for q in scales)
+    return (out_lo[0], out_lo[1], z_lo, out_hi[0], out_hi[1], z_hi)
+
+
 def _scale_of(g: np.ndarray) -> float:
     """Uniform scale of a similarity's 3x3 part."""
     return float(np.cbrt(abs(np.linalg.det(g[:3, :3]))))

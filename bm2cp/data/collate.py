@@ -88,6 +88,9 @@ def collate(samples: list[CooperativeSample], *, image_hw: tuple[int, int] | Non
         has_camera=torch.tensor([a.has_camera for a in agents], dtype=torch.bool),
         gt_boxes=[torch.from_numpy(np.asarray(s.gt_boxes, dtype=np.float32).reshape(-1, 7)) for s in samples],
         samples=list(samples),
+        is_infrastructure=torch.tensor([a.is_infrastructure for a in agents], dtype=torch.bool),
+        time_delay=torch.tensor([0 if k == 0 else s.time_delay for s in samples for k in range(s.num_agents)],
+                                dtype=torch.int64),
     )
 
 

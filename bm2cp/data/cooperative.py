@@ -8,8 +8,9 @@ Choices (the field's conventions, OpenCOOD family, where the paper is silent):
   ``comm_range``; the nearest ``max_agents - 1`` are kept, ordered nearest first (ties: dataset order).
 - GT is what the ego must detect *now*: the boxes that the ego and the in-range collaborators list at the
   current timestamp, moved into the ego frame with clean current poses, deduplicated by object id (first listing
-  wins, ego first), kept when all 8 corners lie in ``pc_range``. Collaborators' own vehicles are included because
-  the other agents list them. GT does not depend on noise, delay or the sensor setting, so the rows of a noise or
+  wins, ego first), kept when all 8 corners lie in ``pc_range`` (or in the wider ``gt_range`` a caller passes
+  when it augments the sample and filters to ``pc_range`` afterwards, as the dataset does). Collaborators' own
+  vehicles are included because the other agents list them. GT does not depend on noise, delay or the sensor setting, so the rows of a noise or
   missing-sensor table are scored against the same objects.
 - Localization noise: each collaborator's shared LiDAR pose gets Gaussian ``dx, dy`` (std ``noise_xy_std`` m) and a
   rotation ``dyaw`` about the world z axis through the sensor (std ``noise_yaw_std`` degrees), as OpenCOOD adds it to
@@ -160,9 +161,10 @@ class CooperativeSampleBuilder:
         keep = [ids[k] for k in order if dist[k] <= self.config.comm_range]
         return keep[: self.config.max_agents - 1]
 
-    def merge_gt(self, frame: ScenarioFrame, ego_id: int, agent_ids: list[int]) -> tuple[np.ndarray, np.ndarray]:
+    def merge_gt(self, frame: ScenarioFrame, ego_id: int, agent_ids: list[int], *,
+                 gt_range: tuple[float, ...] | None = None) -> tuple[np.ndarray, np.ndarray]:
         """GT boxes (M, 7) float64 in the ego frame (clean current poses) and ids (M,) int64, merged by id over
-        ``[ego_id] + agent_ids``, inside ``pc_range`` (all 8 corners)."""
+        ``[ego_id] + agent_ids``, inside ``gt_range`` (all 8 corners; default ``pc_range``)."""
         ego_pose = frame.agents[ego_id].lidar_pose
         boxes, ids = [], []
         for aid in [ego_id, *agent_ids]:
@@ -178,12 +180,14 @@ class CooperativeSampleBuilder:
         _, first = np.unique(all_ids, return_index=True)
         first = np.sort(first)
         all_boxes, all_ids = all_boxes[first], all_ids[first]
-        inside = np.asarray(boxes_in_range(all_boxes, np.asarray(self.config.pc_range), mode="all_corners"), bool)
+        keep = self.config.pc_range if gt_range is None else gt_range
+        inside = np.asarray(boxes_in_range(all_boxes, np.asarray(keep, dtype=np.float64), mode="all_corners"), bool)
         return all_boxes[inside], all_ids[inside]
 
     # -- the sample ------------------------------------------------------------------------------------------
     def build(self, frame: ScenarioFrame, *, ego_id: int | None = None, delayed_frame: ScenarioFrame | None = None,
-              applied_delay: int | None = None, epoch: int = 0) -> CooperativeSample:
+              applied_delay: int | None = None, epoch: int = 0,
+              gt_range: tuple[float, ...] | None = None) -> CooperativeSample:
         """One sample with ego ``ego_id`` (default :meth:`choose_ego` without randomness).
 
         Args:
@@ -192,6 +196,8 @@ class CooperativeSampleBuilder:
                 (the dataset passes it), ignored otherwise.
             applied_delay: frames between the two (default ``config.time_delay``), recorded in the sample.
             epoch: mixes the training epoch into the noise streams (0 at test).
+            gt_range: range of the GT filter (default ``pc_range``); wider when the caller augments and then
+                filters to ``pc_range`` (:func:`bm2cp.data.augment.covering_range`).
         """
         if ego_id is None:
             ego_id = self.choose_ego(frame)
@@ -208,7 +214,7 @@ class CooperativeSampleBuilder:
             delay = self.config.time_delay if applied_delay is None else int(applied_delay)
 
         selected = self.select_collaborators(frame, ego_id)
-        gt_boxes, gt_ids = self.merge_gt(frame, ego_id, selected)
+        gt_boxes, gt_ids = self.merge_gt(frame, ego_id, selected, gt_range=gt_range)
 
         ego = frame.agents[ego_id]
         agents: list[AgentFrame] = [self.sensors.apply(ego, is_ego=True)]

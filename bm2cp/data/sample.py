@@ -83,6 +83,10 @@ class Batch:
         has_lidar, has_camera: (A_tot,) bool sensor availability.
         gt_boxes: B entries, (M_b, 7) float32 in the ego frame.
         samples: the source samples (metadata for evaluation and pictures).
+        is_infrastructure: (A_tot,) bool, True for a roadside unit (``AgentFrame.is_infrastructure``); ``None``
+            when built = every agent a vehicle.
+        time_delay: (A_tot,) int64 frames by which an agent's data is older than its ego's
+            (``CooperativeSample.time_delay`` for collaborators, 0 for the ego); ``None`` when built = no delay.
     """
 
     record_len: torch.Tensor
@@ -93,6 +97,18 @@ class Batch:
     has_camera: torch.Tensor
     gt_boxes: list[torch.Tensor]
     samples: list[CooperativeSample] = field(default_factory=list)
+    is_infrastructure: torch.Tensor | None = None
+    time_delay: torch.Tensor | None = None
+
+    def __post_init__(self) -> None:
+        a, device = int(self.to_ego.shape[0]), self.to_ego.device
+        if self.is_infrastructure is None:
+            self.is_infrastructure = torch.zeros(a, dtype=torch.bool, device=device)
+        if self.time_delay is None:
+            self.time_delay = torch.zeros(a, dtype=torch.int64, device=device)
+        if self.is_infrastructure.shape != (a,) or self.time_delay.shape != (a,):
+            raise ValueError(f"is_infrastructure and time_delay need ({a},) entries, got "
+                             f"{tuple(self.is_infrastructure.shape)} and {tuple(self.time_delay.shape)}")
 
     @property
     def batch_size(self) -> int:
@@ -108,4 +124,6 @@ class Batch:
             has_camera=self.has_camera.to(device),
             gt_boxes=[g.to(device) for g in self.gt_boxes],
             samples=self.samples,
+            is_infrastructure=self.is_infrastructure.to(device),
+            time_delay=self.time_delay.to(device),
         )

@@ -115,3 +115,47 @@ class SensorSetting:
 def has_any_sensor(agent: AgentFrame) -> bool:
     """True when the agent still has a LiDAR or at least one camera."""
     return agent.has_lidar or agent.has_camera
+
+
+@dataclass(kw_only=True)
+class SensorDropoutConfig:
+    """Random sensor drop-out in training (issue 12's optional ``data.sensor_dropout``; the paper trains without
+    it and claims robustness, so its Table 2 is reported with and without).
+
+    Per training sample, each agent that has both a LiDAR and a camera loses its LiDAR with probability
+    ``lidar_prob`` or else its cameras with probability ``camera_prob`` (one uniform draw per agent, so never
+    both: an agent never ends without a sensor). ``include_ego``: the ego is dropped like the collaborators;
+    default True, because the paper's missing-sensor table has rows where the ego has only a camera or only a
+    LiDAR, which training must then have seen.
+    """
+
+    lidar_prob: float = 0.0
+    camera_prob: float = 0.0
+    include_ego: bool = True
+
+    def __post_init__(self) -> None:
+        for name in ("lidar_prob", "camera_prob"):
+            value = getattr(self, name)
+            if not 0.0 <= value <= 1.0:
+                raise ConfigError(f"sensor_dropout.{name}: {value} is not in [0, 1]")
+        if self.lidar_prob + self.camera_prob > 1.0:
+            raise ConfigError(f"sensor_dropout: lidar_prob + camera_prob = {self.lidar_prob + self.camera_prob} "
+                              "exceeds 1 (one sensor at most is dropped per agent)")
+
+
+def drop_sensors(agents: list[AgentFrame], config: SensorDropoutConfig, draws: list[float]) -> list[AgentFrame]:
+    """``agents`` (ego first) with sensors dropped per :class:`SensorDropoutConfig`; ``draws``: one uniform [0, 1)
+    number per agent, in the same order. Agents are copied when changed, never modified."""
+    if len(draws) != len(agents):
+        raise ValueError(f"need one draw per agent: {len(draws)} draws for {len(agents)} agents")
+    out = []
+    for k, (agent, u) in enumerate(zip(agents, draws)):
+        if (k == 0 and not config.include_ego) or not (agent.has_lidar and agent.has_camera):
+            out.append(agent)
+        elif u < config.lidar_prob:
+            out.append(dataclasses.replace(agent, points=None))
+        elif u < config.lidar_prob + config.camera_prob:
+            out.append(dataclasses.replace(agent, cameras=None))
+        else:
+            out.append(agent)
+    return out

@@ -78,8 +78,9 @@ def build_dataset(cfg: ExperimentConfig, split: str, *, training: bool, modaliti
     reader = open_dataset(cfg.data.dataset_root)
     dataset: Dataset = CooperativeDataset(
         reader=reader, split=split, config=cfg.data.cooperative, image_hw=tuple(cfg.data.image_size),
-        augment=cfg.data.augment if training else None, modalities=modalities, training=training,
-        seed=cfg.run.seed)
+        resize_hw=None if cfg.data.resize_size is None else tuple(cfg.data.resize_size),
+        augment=cfg.data.augment if training else None, sensor_dropout=cfg.data.sensor_dropout,
+        modalities=modalities, training=training, seed=cfg.run.seed)
     if cfg.data.max_frames is not None:
         dataset = FrameSubset(dataset, count=cfg.data.max_frames)
     return dataset

@@ -3,7 +3,8 @@
 
 Communication per frame is what all collaborators sent the ego in that frame: the sum over its messages of
 ``num_elements`` (values + indices) and ``num_bytes`` (the evaluator's definition, :mod:`bm2cp.eval.comm_volume`);
-the mean of the feature values alone (the paper's ``|F|_0``) is reported next to it.
+the mean of the feature values alone is reported next to it, and the evaluator's L0 figure
+(``communication.log2_l0``: the non-zero feature values of the perception payload, the paper's Comm).
 """
 
 from __future__ import annotations
@@ -36,7 +37,8 @@ class Scores:
             out[f"recall@{t:g}"] = float(self.result.recall[t])
         for key, value in (("comm_log2", self.result.comm_log2), ("comm_mean_elements", self.result.mean_elements),
                            ("comm_mean_bytes", self.result.mean_bytes),
-                           ("comm_mean_value_elements", self.mean_value_elements)):
+                           ("comm_mean_value_elements", self.mean_value_elements),
+                           ("comm_log2_l0", self.result.comm_log2_l0), ("comm_mean_nonzero", self.result.mean_nonzero)):
             if value is not None:
                 out[key] = float(value)
         return out
@@ -52,7 +54,8 @@ class Scores:
 def score_frames(frames: Sequence[FrameResult], cfg: EvalConfig) -> Scores:
     evaluator = DetectionEvaluator(iou_thresholds=tuple(cfg.iou_thresholds), global_sort=cfg.global_sort)
     for f in frames:
-        evaluator.process(f.boxes, f.scores, f.gt_boxes, num_elements=f.num_elements, num_bytes=f.num_bytes)
+        evaluator.process(f.boxes, f.scores, f.gt_boxes, num_elements=f.num_elements, num_bytes=f.num_bytes,
+                          num_nonzero=f.num_nonzero)
     mean_values = float(np.mean([f.num_value_elements for f in frames])) if frames else None
     return Scores(result=evaluator.evaluate(), mean_value_elements=mean_values)
 
@@ -78,6 +81,7 @@ def write_predictions(path: str | Path, frames: Sequence[FrameResult], *, split:
     save_predictions(path, [FramePredictions(frame_id=i, pred_boxes=f.boxes.astype(np.float64),
                                              pred_scores=f.scores.astype(np.float64),
                                              gt_boxes=f.gt_boxes.astype(np.float64),
-                                             num_elements=float(f.num_elements), num_bytes=float(f.num_bytes))
+                                             num_elements=float(f.num_elements), num_bytes=float(f.num_bytes),
+                                             num_nonzero=float(f.num_nonzero))
                             for i, f in zip(ids, frames)], metadata=metadata)
 

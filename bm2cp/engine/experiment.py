@@ -25,6 +25,7 @@ import yaml
 from bm2cp.config import config_from_dict, config_to_dict, load_config
 from bm2cp.data.augment import AugmentConfig
 from bm2cp.data.cooperative import CooperativeConfig
+from bm2cp.data.sensors import SensorDropoutConfig
 from bm2cp.errors import ConfigError
 
 
@@ -38,7 +39,11 @@ class DataConfig:
         train_split, val_split, test_split: split names of the reader.
         cooperative: ego choice, comm range, max agents, evaluation range, noise, delay, sensors.
         augment: global augmentation of training samples; ``null`` = none.
-        image_size: ``[H, W]`` model input size of camera images (intrinsics rescaled with them).
+        image_size: ``[H, W]`` model input size of camera images (intrinsics updated with them).
+        resize_size: ``[H, W]`` the images are resized to before a bottom-aligned, horizontally centred crop of
+            ``image_size``; ``null`` = resize straight to ``image_size``. Keeping the source aspect here keeps
+            ``fx == fy``.
+        sensor_dropout: random drop of an agent's LiDAR or cameras in training; ``null`` = off.
         num_workers: data-loader worker processes (0 = load in the training process).
         max_frames: use at most this many frames of each split (quick runs; ``null`` = all).
     """
@@ -51,6 +56,8 @@ class DataConfig:
     cooperative: CooperativeConfig = field(default_factory=CooperativeConfig)
     augment: AugmentConfig | None = field(default_factory=AugmentConfig)
     image_size: tuple[int, int] = (128, 256)
+    resize_size: tuple[int, int] | None = None
+    sensor_dropout: SensorDropoutConfig | None = None
     num_workers: int = 0
     max_frames: int | None = None
 
@@ -59,6 +66,9 @@ class DataConfig:
             raise ConfigError(f"data.num_workers: {self.num_workers} must be >= 0")
         if min(self.image_size) <= 0:
             raise ConfigError(f"data.image_size: {list(self.image_size)} must be positive [H, W]")
+        if self.resize_size is not None and not all(r >= i for r, i in zip(self.resize_size, self.image_size)):
+            raise ConfigError(f"data.resize_size: {list(self.resize_size)} must be at least data.image_size "
+                              f"{list(self.image_size)} (the crop is taken from the resized image)")
         if self.max_frames is not None and self.max_frames < 1:
             raise ConfigError(f"data.max_frames: {self.max_frames} must be >= 1 or null")
 
@@ -69,10 +79,15 @@ class DataConfig:
 
 @dataclass(kw_only=True)
 class ModelSection:
-    """Which zoo model and its settings (``bm2cp.models.zoo.build_model(name, params)``)."""
+    """Which zoo model and its settings (``bm2cp.models.zoo.build_model(name, params)``).
+
+    ``init_from``: optional weights file (safetensors, e.g. a packaged ``bm2cp/pretrained/lite-<m>.safetensors``)
+    that initialises a fresh run, to fine-tune it; a resumed run loads its own checkpoint instead.
+    """
 
     name: str = "bm2cp"
     params: dict[str, Any] = field(default_factory=dict)
+    init_from: str = ""
 
 
 @dataclass(kw_only=True)

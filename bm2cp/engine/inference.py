@@ -34,6 +34,8 @@ class FrameResult:
         num_value_elements: the paper's ``|F_{j->i}|_0``: values of the perception payload the ego received
             (``receiver == 0``, kinds "bev" / "points" / "boxes"; depth shares and pose-correction boxes are
             counted in the totals only).
+        num_nonzero: the non-zero values (L0) of that same payload: the paper's Comm counts these (Sec. 4.1,
+            ``log2 |F_{j->i}|_0``).
         num_bytes: bytes of every message of the sample (values + indices at their dtypes).
         num_messages: messages of the sample.
     """
@@ -47,6 +49,7 @@ class FrameResult:
     gt_boxes: np.ndarray
     num_elements: int
     num_value_elements: int
+    num_nonzero: int
     num_bytes: int
     num_messages: int
 
@@ -85,6 +88,7 @@ def run_inference(model: torch.nn.Module, loader: Iterable, indices: Sequence[in
                     gt_boxes=_to_numpy(batch.gt_boxes[b], 7),
                     num_elements=sum(m.num_elements for m in msgs),
                     num_value_elements=sum(m.num_value_elements for m in msgs if _is_paper_payload(m)),
+                    num_nonzero=sum(m.num_nonzero for m in msgs if _is_paper_payload(m)),
                     num_bytes=sum(m.num_bytes for m in msgs), num_messages=len(msgs)))
     finally:
         bar.close()
@@ -93,7 +97,7 @@ def run_inference(model: torch.nn.Module, loader: Iterable, indices: Sequence[in
 
 
 # -- gathering over ranks: each frame becomes a run of float64 numbers ------------------------------------
-_HEAD = 10  # index, timestamp, ego_id, K, M, elements, value elements, bytes, messages, len(scenario bytes)
+_HEAD = 11  # index, timestamp, ego_id, K, M, elements, value elements, non-zero, bytes, messages, len(scenario)
 
 
 def _pack(frames: Sequence[FrameResult]) -> torch.Tensor:
@@ -101,7 +105,7 @@ def _pack(frames: Sequence[FrameResult]) -> torch.Tensor:
     for f in frames:
         name = np.frombuffer(f.scenario.encode("utf-8"), dtype=np.uint8).astype(np.float64)
         head = np.array([f.index, f.timestamp, f.ego_id, len(f.scores), len(f.gt_boxes), f.num_elements,
-                         f.num_value_elements, f.num_bytes, f.num_messages, len(name)], dtype=np.float64)
+                         f.num_value_elements, f.num_nonzero, f.num_bytes, f.num_messages, len(name)], dtype=np.float64)
         parts += [head, name, f.boxes.astype(np.float64).reshape(-1), f.scores.astype(np.float64),
                   f.gt_boxes.astype(np.float64).reshape(-1)]
     flat = np.concatenate(parts) if parts else np.zeros(0)
@@ -111,7 +115,7 @@ def _pack(frames: Sequence[FrameResult]) -> torch.Tensor:
 def _unpack(flat: np.ndarray) -> list[FrameResult]:
     out, i = [], 0
     while i < len(flat):
-        index, ts, ego, k, m, ne, nv, nb, nm, ln = (int(v) for v in flat[i:i + _HEAD])
+        index, ts, ego, k, m, ne, nv, nz, nb, nm, ln = (int(v) for v in flat[i:i + _HEAD])
         i += _HEAD
         scenario = bytes(flat[i:i + ln].astype(np.uint8)).decode("utf-8")
         i += ln
@@ -122,7 +126,8 @@ def _unpack(flat: np.ndarray) -> list[FrameResult]:
         gt = flat[i:i + 7 * m].reshape(m, 7).astype(np.float32)
         i += 7 * m
         out.append(FrameResult(index=index, scenario=scenario, timestamp=ts, ego_id=ego, boxes=boxes, scores=scores,
-                               gt_boxes=gt, num_elements=ne, num_value_elements=nv, num_bytes=nb, num_messages=nm))
+                               gt_boxes=gt, num_elements=ne, num_value_elements=nv, num_nonzero=nz, num_bytes=nb,
+                               num_messages=nm))
     return out
 
 

@@ -177,6 +177,8 @@ class _Trainer:
             if loaded.rng:
                 saved_world = max(loaded.rng) + 1
                 restore_rng(loaded.rng[info.rank % saved_world], device)
+        elif cfg.model.init_from:
+            load_model_weights(self.model, Path(cfg.model.init_from), model_name=parts.model_name)
         self.ddp = self.model
         if info.is_distributed:
             self.ddp = DistributedDataParallel(

@@ -36,7 +36,11 @@ class EvalResult:
         comm_frames: frames that reported a communication volume.
         mean_elements: mean over those frames of the elements sent to the ego per frame (None if none reported).
         mean_bytes: the same in bytes (None if no frame reported bytes).
-        comm_log2: ``log2_volume(mean_elements)``, the paper's Comm column (None if no frame reported).
+        comm_log2: ``log2_volume(mean_elements)``: every transmitted number, values and indices (None if no
+            frame reported).
+        mean_nonzero: mean over the frames that reported it of the non-zero values sent to the ego (L0).
+        comm_log2_l0: ``log2_volume(mean_nonzero)``, the paper's Comm column (Sec. 4.1, ``log2 |F|_0``); None
+            if no frame reported a non-zero count.
     """
 
     iou_thresholds: tuple[float, ...]
@@ -51,6 +55,8 @@ class EvalResult:
     mean_elements: float | None
     mean_bytes: float | None
     comm_log2: float | None
+    mean_nonzero: float | None = None
+    comm_log2_l0: float | None = None
 
     def to_dict(self) -> dict[str, Any]:
         """Plain dict for YAML/JSON: thresholds as strings ("0.5"), NaN as None."""
@@ -72,6 +78,8 @@ class EvalResult:
                 "mean_elements": clean(self.mean_elements),
                 "mean_bytes": clean(self.mean_bytes),
                 "log2_volume": clean(self.comm_log2),
+                "mean_nonzero": clean(self.mean_nonzero),
+                "log2_l0": clean(self.comm_log2_l0),
             },
         }
 
@@ -102,15 +110,18 @@ class DetectionEvaluator:
         self._num_frames = 0
         self._elements: list[float] = []
         self._bytes: list[float] = []
+        self._nonzero: list[float] = []
 
     def process(self, pred_boxes: Any, pred_scores: Any, gt_boxes: Any, *,
-                num_elements: float | None = None, num_bytes: float | None = None) -> None:
+                num_elements: float | None = None, num_bytes: float | None = None,
+                num_nonzero: float | None = None) -> None:
         """Add one frame.
 
         Args:
             pred_boxes: (K, 7) detections (numpy or torch), pred_scores: (K,), gt_boxes: (M, 7), same frame.
             num_elements: elements all collaborators sent to the ego in this frame (None = not measured).
             num_bytes: the same in bytes.
+            num_nonzero: the non-zero feature values (L0) among them, the paper's count.
         """
         boxes = as_boxes(pred_boxes, "pred_boxes")
         scores = as_numpy(pred_scores).reshape(-1)
@@ -119,7 +130,8 @@ class DetectionEvaluator:
             raise ValueError(f"{len(boxes)} predicted boxes but {len(scores)} scores")
         if not np.isfinite(scores).all():
             raise ValueError("pred_scores holds NaN or infinite values")
-        for name, value in (("num_elements", num_elements), ("num_bytes", num_bytes)):
+        for name, value in (("num_elements", num_elements), ("num_bytes", num_bytes),
+                            ("num_nonzero", num_nonzero)):
             if value is not None and (not math.isfinite(float(value)) or float(value) < 0):
                 raise ValueError(f"{name} must be a finite count >= 0, got {value!r}")
         order = score_order(scores)
@@ -134,6 +146,8 @@ class DetectionEvaluator:
             self._elements.append(float(num_elements))
         if num_bytes is not None:
             self._bytes.append(float(num_bytes))
+        if num_nonzero is not None:
+            self._nonzero.append(float(num_nonzero))
 
     def evaluate(self) -> EvalResult:
         """AP per threshold and statistics of everything processed since the last reset()."""
@@ -145,6 +159,7 @@ class DetectionEvaluator:
             tps[t] = int(tp.sum())
             recall[t] = tps[t] / self._num_gt if self._num_gt else float("nan")
         mean_elements = float(np.mean(self._elements)) if self._elements else None
+        mean_nonzero = float(np.mean(self._nonzero)) if self._nonzero else None
         return EvalResult(
             iou_thresholds=self.iou_thresholds,
             ap=ap,
@@ -158,15 +173,17 @@ class DetectionEvaluator:
             mean_elements=mean_elements,
             mean_bytes=float(np.mean(self._bytes)) if self._bytes else None,
             comm_log2=log2_volume(mean_elements) if mean_elements is not None else None,
+            mean_nonzero=mean_nonzero,
+            comm_log2_l0=log2_volume(mean_nonzero) if mean_nonzero is not None else None,
         )
 
 
 def evaluate_frames(frames: Iterable[Any], *, iou_thresholds: tuple[float, ...] = DEFAULT_IOU_THRESHOLDS,
                     global_sort: bool = True) -> EvalResult:
-    """Evaluate frames with ``pred_boxes``, ``pred_scores``, ``gt_boxes``, ``num_elements``, ``num_bytes``
-    attributes (e.g. :class:`bm2cp.eval.predictions.FramePredictions`)."""
+    """Evaluate frames with ``pred_boxes``, ``pred_scores``, ``gt_boxes``, ``num_elements``, ``num_bytes``,
+    ``num_nonzero`` attributes (e.g. :class:`bm2cp.eval.predictions.FramePredictions`)."""
     evaluator = DetectionEvaluator(iou_thresholds=iou_thresholds, global_sort=global_sort)
     for f in frames:
         evaluator.process(f.pred_boxes, f.pred_scores, f.gt_boxes, num_elements=f.num_elements,
-                          num_bytes=f.num_bytes)
+                          num_bytes=f.num_bytes, num_nonzero=f.num_nonzero)
     return evaluator.evaluate()

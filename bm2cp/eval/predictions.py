@@ -13,6 +13,8 @@ frames are stored back to back, frame f owning rows ``sum(counts[:f]) : sum(coun
     gt_boxes      (G, 7)  float64  same frame as the predictions
     num_elements  (F,)    float64  elements sent to the ego in that frame, NaN = not measured
     num_bytes     (F,)    float64  bytes sent to the ego in that frame, NaN = not measured
+    num_nonzero   (F,)    float64  non-zero feature values (L0, the paper's Comm count) sent to the ego,
+                                   NaN = not measured; optional (files written before it have none)
     metadata      ()      str      a JSON object (model, dataset, split, ...)
 
 Only plain numeric and unicode arrays are stored; loading uses ``np.load(allow_pickle=False)`` and any
@@ -40,6 +42,7 @@ FORMAT_NAME = "bm2cp-predictions"
 FORMAT_VERSION = 1
 _KEYS = ("format", "version", "frame_ids", "pred_counts", "pred_boxes", "pred_scores", "gt_counts", "gt_boxes",
          "num_elements", "num_bytes", "metadata")
+_OPTIONAL_KEYS = ("num_nonzero",)
 
 
 @dataclass(kw_only=True)
@@ -50,6 +53,7 @@ class FramePredictions:
         frame_id: a unique name of the frame.
         pred_boxes: (K, 7) float64; pred_scores: (K,) float64; gt_boxes: (M, 7) float64.
         num_elements, num_bytes: what collaborators sent to the ego in this frame (None = not measured).
+        num_nonzero: the non-zero feature values (L0) among them (None = not measured).
     """
 
     frame_id: str
@@ -58,6 +62,7 @@ class FramePredictions:
     gt_boxes: np.ndarray
     num_elements: float | None = None
     num_bytes: float | None = None
+    num_nonzero: float | None = None
 
 
 @dataclass(kw_only=True)
@@ -95,6 +100,7 @@ def save_predictions(path: str | Path, frames: Sequence[FramePredictions], *,
         "gt_boxes": np.concatenate(gt) if gt else np.zeros((0, 7)),
         "num_elements": np.array([_optional(f.num_elements) for f in frames], dtype=np.float64),
         "num_bytes": np.array([_optional(f.num_bytes) for f in frames], dtype=np.float64),
+        "num_nonzero": np.array([_optional(f.num_nonzero) for f in frames], dtype=np.float64),
         "metadata": np.array(json.dumps(metadata or {}, sort_keys=True)),
     }
     buffer = io.BytesIO()
@@ -110,7 +116,11 @@ def _read_arrays(path: Path) -> dict[str, np.ndarray]:
             missing = [k for k in _KEYS if k not in npz.files]
             if missing:
                 raise DataFormatError(path, f"not a predictions file: missing keys {', '.join(missing)}")
-            return {k: npz[k] for k in _KEYS}
+            arrays = {k: npz[k] for k in _KEYS}
+            for k in _OPTIONAL_KEYS:
+                if k in npz.files:
+                    arrays[k] = npz[k]
+            return arrays
     except DataFormatError:
         raise
     except (OSError, ValueError, EOFError, KeyError, MemoryError, zipfile.BadZipFile, zlib.error) as exc:
@@ -160,7 +170,9 @@ def load_predictions(path: str | Path) -> PredictionSet:
     for key, arr in (("pred_boxes", pred_boxes), ("gt_boxes", gt_boxes)):
         _check(path, (arr[:, 3:6] >= 0).all(), f"{key} has negative sizes")
     comm = {}
-    for key in ("num_elements", "num_bytes"):
+    if "num_nonzero" not in a:
+        a["num_nonzero"] = np.full(f, np.nan)
+    for key in ("num_elements", "num_bytes", "num_nonzero"):
         c = a[key]
         _check(path, c.dtype.kind in "iuf" and c.shape == (f,), f"{key} must be (F,) = ({f},) numbers, got {c.dtype} {c.shape}")
         c = c.astype(np.float64)
@@ -177,7 +189,7 @@ def load_predictions(path: str | Path) -> PredictionSet:
     frames = []
     for i in range(f):
         ps, gs = p_end[i] - counts["pred_counts"][i], g_end[i] - counts["gt_counts"][i]
-        ne, nb = comm["num_elements"][i], comm["num_bytes"][i]
+        ne, nb, nz = comm["num_elements"][i], comm["num_bytes"][i], comm["num_nonzero"][i]
         frames.append(FramePredictions(
             frame_id=str(ids[i]),
             pred_boxes=pred_boxes[ps:p_end[i]],
@@ -185,5 +197,6 @@ def load_predictions(path: str | Path) -> PredictionSet:
             gt_boxes=gt_boxes[gs:g_end[i]],
             num_elements=None if math.isnan(ne) else float(ne),
             num_bytes=None if math.isnan(nb) else float(nb),
+            num_nonzero=None if math.isnan(nz) else float(nz),
         ))
     return PredictionSet(frames=frames, metadata=metadata)

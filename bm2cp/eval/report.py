@@ -53,6 +53,9 @@ def format_table(result: EvalResult, *, title: str | None = None) -> str:
         lines.append(f"Comm log2(elements) {_fmt(result.comm_log2, '.2f')}   mean elements/frame "
                      f"{_fmt(result.mean_elements, '.1f')}   mean bytes/frame {_fmt(result.mean_bytes, '.1f')}"
                      f"   ({result.comm_frames} frames)")
+        if result.mean_nonzero is not None:
+            lines.append(f"Comm log2(L0, the paper's) {_fmt(result.comm_log2_l0, '.2f')}   mean non-zero values/frame "
+                         f"{_fmt(result.mean_nonzero, '.1f')}")
     else:
         lines.append("Comm: not measured")
     return "\n".join(lines)

@@ -169,6 +169,13 @@ def _standup(boxes: Any, xp: Any) -> tuple[Any, Any, Any, Any]:
     return boxes[:, 0] - hx, boxes[:, 1] - hy, boxes[:, 0] + hx, boxes[:, 1] + hy
 
 
+def standup_rectangles(boxes: Any) -> Any:
+    """(N, 4) ``x1, y1, x2, y2`` axis-aligned BEV rectangles enclosing (N, 7) rotated boxes, numpy or torch as
+    given; :func:`aligned_bev_iou` of these equals that of the boxes (a caller can compute fixed anchors' once)."""
+    xp = np if not is_tensor(boxes) else __import__("torch")
+    return xp.stack(_standup(_as_rectangles(boxes, "boxes"), xp), 1)
+
+
 def _as_rectangles(boxes: Any, name: str) -> Any:
     if boxes.ndim == 2 and boxes.shape[1] in (4, 7):
         return boxes

@@ -24,6 +24,9 @@ class CameraSettings:
     """Camera branch (Lift-Splat) and cooperative depth; its BEV channels are the pillars' channels.
 
     ``enabled: false`` builds BM2CP without a camera encoder (every agent LiDAR-only, for comparisons).
+    ``z_range``: z extent of the camera BEV cell in the LiDAR frame; ``None`` (default) takes the detection grid's
+    (``grid.pc_range``), so the frustum is cut to the detected volume. ``depth_loss_weight``: weight of the depth
+    cross entropy; 0 (default) trains depth only through detection, as the paper (Sec. 3.2, no depth loss).
     """
 
     enabled: bool = True
@@ -34,47 +37,66 @@ class CameraSettings:
     widths: tuple[int, ...] = (32, 64, 96)
     blocks_per_stage: int = 1
     head_channels: int = 64
-    z_range: tuple[float, float] = (-10.0, 10.0)
-    occupancy_eps: float = 0.01
+    z_range: tuple[float, float] | None = None
     depth_mode: Literal["none", "ego", "all"] = "all"
     share_depth_with: Literal["all", "ego"] = "all"
-    depth_loss_weight: float = 1.0
+    depth_loss_weight: float = 0.0
 
     def __post_init__(self) -> None:
         if not 0.0 < self.d_min < self.d_max:
             raise ConfigError(f"camera: need 0 < d_min < d_max, got {self.d_min}, {self.d_max}")
         if self.num_bins < 2:
             raise ConfigError(f"camera.num_bins: {self.num_bins} must be >= 2")
+        if self.z_range is not None and not self.z_range[0] < self.z_range[1]:
+            raise ConfigError(f"camera.z_range: need z_min < z_max, got {list(self.z_range)}")
         if self.depth_loss_weight < 0:
             raise ConfigError(f"camera.depth_loss_weight: {self.depth_loss_weight} must be >= 0")
 
 
 @dataclass(kw_only=True)
 class ModalSettings:
-    """Modal fusion strategy and the camera-voxel filter's attention."""
+    """Modal fusion strategy (Table 3a) and the camera-voxel filter (:mod:`bm2cp.models.fusion.modal_filter`).
+
+    ``token_grid``: (ty, tx) LiDAR tokens the camera-only voxels attend to. ``filter_threshold``: the paper's 0.5 on
+    the filter weight, applied at evaluation; training multiplies by the weight (soft), so the filter learns from
+    the detection loss alone (the paper supervises nothing else).
+    """
 
     strategy: Literal["biased", "equal", "none"] = "biased"
     num_heads: int = 4
     token_grid: tuple[int, int] = (8, 16)
     filter_threshold: float = 0.5
 
+    def __post_init__(self) -> None:
+        if self.num_heads < 1 or min(self.token_grid) < 1:
+            raise ConfigError(f"modal: num_heads {self.num_heads} and token_grid {self.token_grid} must be >= 1")
+        if not 0.0 < self.filter_threshold < 1.0:
+            raise ConfigError(f"modal.filter_threshold: {self.filter_threshold} must lie in (0, 1)")
+
 
 @dataclass(kw_only=True)
 class PreferenceSettings:
     """Preference-map thresholds (paper: 0 for hybrid cells, 0.5 otherwise and for agents without hybrid cells).
 
-    ``confidence_input``: which maps the head scores for the importance map, ``fused_alone`` (each agent's map
-    through the collaborative fusion on its own, what the head is trained on) or ``features`` (the raw map).
-    The release's attention has no learned projections, so there the two are the same map; ours has them. The
-    packaged 6-epoch weights were trained with ``features``.
+    ``importance``: what ``f_cls`` is. ``learned`` (default): BM2CP's own calibrated importance head, trained with
+    ``importance_loss_weight`` times a BCE on each agent's GT footprint (:mod:`bm2cp.models.comm.importance`).
+    ``detection_head``: the shared detection head's scores (the release's choice), on the maps that
+    ``confidence_input`` names: ``fused_alone`` (each agent's map through the collaborative fusion on its own,
+    what the head is trained on) or ``features`` (the raw map).
     """
 
+    importance: Literal["learned", "detection_head"] = "learned"
+    importance_loss_weight: float = 1.0
     confidence_input: ConfidenceInput = "fused_alone"
     hybrid_threshold: float = 0.0
     lidar_threshold: float = 0.5
     camera_threshold: float = 0.5
     normal_threshold: float = 0.5
     no_hybrid_threshold: float = 0.5
+
+    def __post_init__(self) -> None:
+        if self.importance_loss_weight < 0:
+            raise ConfigError(f"preference.importance_loss_weight: {self.importance_loss_weight} must be >= 0")
 
 
 @dataclass(kw_only=True)

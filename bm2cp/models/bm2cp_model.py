@@ -8,11 +8,11 @@ Composition (a :class:`CollaborativeDetector` with ``share="features"``)::
        depth messages between agents)                                          mask, sparse BEV messages)
       ─ receive + warp into the ego frame ─ AttentionFusion / MaxFusion / ConcatFusion ─ AnchorHead
 
-The importance map of the preference mask is the shared detection head (sigmoid, max over anchors) applied to
-every agent's BEV fused alone (``preference.confidence_input``, see :class:`PreferenceSettings`). The loss is
-the head's detection loss on the fused ego map plus the depth classification loss (:class:`DepthLoss`). Every
-agent, ego or not, may lack its camera or its LiDAR: the parts take identity paths for what exists, so the same
-weights run every sensor combination without fine-tuning.
+The importance map of the preference mask is BM2CP's own calibrated importance head on every agent's BEV
+(``preference.importance``, see :class:`PreferenceSettings`). The loss is the head's detection loss on the
+fused ego map, plus the importance head's BCE (:class:`ImportanceLoss`) and, when its weight is set, the depth
+classification loss (:class:`DepthLoss`). Every agent, ego or not, may lack its camera or its LiDAR: the parts
+take identity paths for what exists, so the same weights run every sensor combination without fine-tuning.
 
 ``params`` (see :mod:`bm2cp.models.bm2cp_config`): ``scale`` (lite | full) plus overrides, e.g.
 ``{"modal": {"strategy": "equal"}, "camera": {"depth_mode": "ego"}, "collab": {"strategy": "max"}}``. Named
@@ -29,12 +29,14 @@ from bm2cp.models.bm2cp_config import BM2CPConfig, bm2cp_config
 from bm2cp.models.config import merge_params
 from bm2cp.models.camera.depth_loss import DepthLoss
 from bm2cp.models.camera.lss import LiftSplatEncoder
+from bm2cp.models.aux_losses import combine
+from bm2cp.models.comm.importance import ImportanceHead, ImportanceLoss
 from bm2cp.models.comm.preference import PreferenceCommunication
 from bm2cp.models.detector import CollaborativeDetector
 from bm2cp.models.fusion.attention import AttentionFusion
 from bm2cp.models.fusion.collab import ConcatFusion, MaxFusion
 from bm2cp.models.fusion.modal_fusion import BM2CPModalFusion
-from bm2cp.models.parts import CollabFusion
+from bm2cp.models.parts import AuxiliaryLoss, CollabFusion
 from bm2cp.models.zoo import anchor_head, bev_backbone, pillar_encoder, register
 
 
@@ -60,8 +62,8 @@ def build_bm2cp_from_config(cfg: BM2CPConfig) -> CollaborativeDetector:
                 grid=lidar.grid, out_channels=channels, num_bins=cam_cfg.num_bins, d_min=cam_cfg.d_min,
                 d_max=cam_cfg.d_max, bin_mode=cam_cfg.bin_mode, widths=tuple(cam_cfg.widths),
                 blocks_per_stage=cam_cfg.blocks_per_stage, head_channels=cam_cfg.head_channels,
-                z_range=tuple(cam_cfg.z_range), depth_mode=cam_cfg.depth_mode,
-                share_depth_with=cam_cfg.share_depth_with, occupancy_eps=cam_cfg.occupancy_eps,
+                z_range=None if cam_cfg.z_range is None else tuple(cam_cfg.z_range), depth_mode=cam_cfg.depth_mode,
+                share_depth_with=cam_cfg.share_depth_with,
             )
         modal = BM2CPModalFusion(
             channels=channels, strategy=ours.modal.strategy, num_heads=ours.modal.num_heads,
@@ -73,21 +75,28 @@ def build_bm2cp_from_config(cfg: BM2CPConfig) -> CollaborativeDetector:
     except ValueError as exc:
         raise ConfigError(f"bm2cp: {exc}") from None
     p = ours.preference
+    learned = p.importance == "learned"
     comm = PreferenceCommunication(
+        importance=ImportanceHead(channels=head_channels) if learned else None,
         hybrid_threshold=p.hybrid_threshold, lidar_threshold=p.lidar_threshold, camera_threshold=p.camera_threshold,
         normal_threshold=p.normal_threshold, no_hybrid_threshold=p.no_hybrid_threshold,
     )
-    use_depth_loss = camera is not None and cam_cfg.depth_loss_weight > 0
+    head_grid = lidar.grid.downsample(backbone.stride)
+    losses: list[AuxiliaryLoss] = []
+    if camera is not None and cam_cfg.depth_loss_weight > 0:
+        losses.append(DepthLoss(weight=cam_cfg.depth_loss_weight))
+    if learned and p.importance_loss_weight > 0:
+        losses.append(ImportanceLoss(weight=p.importance_loss_weight, grid=head_grid))
     return CollaborativeDetector(
         lidar_encoder=lidar,
         camera_encoder=camera,
         modal_fusion=modal,
         backbone=backbone,
-        head=anchor_head(shared, in_channels=head_channels, grid=lidar.grid.downsample(backbone.stride)),
+        head=anchor_head(shared, in_channels=head_channels, grid=head_grid),
         share="features",
         communication=comm,
         fusion=fusion,
-        aux_loss=DepthLoss(weight=cam_cfg.depth_loss_weight) if use_depth_loss else None,
+        aux_loss=combine(losses),
         confidence_input=p.confidence_input,
     )
 

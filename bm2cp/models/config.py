@@ -97,8 +97,88 @@ class CommConfig:
 
 
 @dataclass(kw_only=True)
+class V2VNetConfig:
+    """V2VNet's GNN (:mod:`bm2cp.models.fusion.v2vnet`): ``rounds`` K of message passing (OpenCOOD
+    ``num_iteration``: 2), ``kernel`` of the message conv and of the ConvGRU convs (OpenCOOD: 3)."""
+
+    rounds: int = 2
+    kernel: int = 3
+
+    def __post_init__(self) -> None:
+        if self.rounds < 1 or self.kernel < 1 or self.kernel % 2 == 0:
+            raise ConfigError(f"fusion.v2vnet: rounds {self.rounds} must be >= 1 and kernel {self.kernel} odd")
+
+
+@dataclass(kw_only=True)
+class CoBEVTConfig:
+    """CoBEVT's fused axial attention (:mod:`bm2cp.models.fusion.cobevt`; OpenCOOD ``point_pillar_cobevt.yaml``):
+    ``depth`` blocks, ``window`` P, ``dim_head`` channels per head (heads = channels / dim_head), ``ffn_ratio``
+    FFN width / channels (the field: 256 / 256), ``dropout``, ``max_agents`` L of the relative position table."""
+
+    depth: int = 3
+    window: int = 4
+    dim_head: int = 32
+    ffn_ratio: float = 1.0
+    dropout: float = 0.1
+    max_agents: int = 5
+
+    def __post_init__(self) -> None:
+        if min(self.depth, self.window, self.dim_head, self.max_agents) < 1 or self.ffn_ratio <= 0:
+            raise ConfigError(f"fusion.cobevt: sizes must be positive: {self}")
+        if not 0.0 <= self.dropout < 1.0:
+            raise ConfigError(f"fusion.cobevt.dropout: {self.dropout} must be in [0, 1)")
+
+
+@dataclass(kw_only=True)
+class DiscoNetConfig:
+    """DiscoNet's edge network (:mod:`bm2cp.models.fusion.disconet`): the widths of the 1x1 conv + BN + ReLU
+    layers between the ``2C`` input and the one-channel edge weight (the field: 128, 32, 8)."""
+
+    hidden: list[int] = field(default_factory=lambda: [128, 32, 8])
+
+    def __post_init__(self) -> None:
+        if not self.hidden or min(self.hidden) < 1:
+            raise ConfigError(f"fusion.disconet.hidden: {self.hidden} must be a non-empty list of positive widths")
+
+
+@dataclass(kw_only=True)
+class DistillConfig:
+    """DiscoNet's knowledge distillation (:mod:`bm2cp.models.distill`; read by ``disconet`` only).
+
+    ``teacher``: the early-fusion teacher's run folder, checkpoint folder or ``model.safetensors`` (relative to
+    the working directory); needed for training only. ``weight``: lambda on the per-cell KL divergence
+    ``sum_c p_T log(p_T / p_S)``, averaged over cells; 0 trains the student without a teacher.
+
+    The default is the field's lambda = 1e4 ([BM] ``dair_disconet.yaml``, [HEAL] ``lidar_disco.yaml``), which
+    multiplies ``nn.KLDivLoss``'s mean over *elements*, i.e. the per-cell KL divided by C = 256 ([HEAL]'s fused
+    channels, ours at full scale): 1e4 / 256 per cell. Stated per cell, the weight against the detection loss
+    does not change with the channel count (the lite scale's 96 channels would otherwise get 2.7x more).
+    """
+
+    teacher: str = ""
+    weight: float = 1e4 / 256
+
+    def __post_init__(self) -> None:
+        if not (self.weight >= 0 and math.isfinite(self.weight)):
+            raise ConfigError(f"distill.weight: {self.weight} must be a finite number >= 0")
+
+
+FCooperStage = Literal["pillars", "backbone"]
+
+
+@dataclass(kw_only=True)
 class FusionConfig:
+    """``fcooper_stage``: where ``fcooper`` / ``max`` takes its max. ``pillars`` (default): over the warped
+    pillar BEV features before the backbone, collaborators sending their non-empty pillars, then backbone and
+    head on the fused ego map, as the original's voxel feature fusion (Chen et al. 2019, VFF: maxout over
+    voxel features before the detection network). ``backbone``: over the post-ReLU backbone outputs, dense,
+    as OpenCOOD's re-implementation."""
+
     attention_heads: int = 4
+    fcooper_stage: FCooperStage = "pillars"
+    v2vnet: V2VNetConfig = field(default_factory=V2VNetConfig)
+    cobevt: CoBEVTConfig = field(default_factory=CoBEVTConfig)
+    disconet: DiscoNetConfig = field(default_factory=DiscoNetConfig)
 
 
 @dataclass(kw_only=True)
@@ -113,6 +193,7 @@ class DetectorConfig:
     head: HeadConfig = field(default_factory=HeadConfig)
     comm: CommConfig = field(default_factory=CommConfig)
     fusion: FusionConfig = field(default_factory=FusionConfig)
+    distill: DistillConfig = field(default_factory=DistillConfig)
 
 
 def merge_params(base: dict, over: dict) -> dict:

@@ -5,7 +5,10 @@
 - ``"points"``: early fusion; collaborators send raw points (cropped to the ego range), the ego voxelises the
   merged cloud once. LiDAR only.
 - ``"features"``: intermediate fusion; per-agent encoders + backbone, ``communication`` picks the sent BEV
-  cells, the ego warps what it received into its frame and ``fusion`` merges it before the head.
+  cells, the ego warps what it received into its frame and ``fusion`` merges it before the head (through
+  ``ego_backbone`` first when one is given: F-Cooper fuses pillar features and runs the backbone after).
+  A fusion with ``needs_context`` also gets each agent's type and delay (from the batch) and the
+  communication's per-agent weights, as an :class:`~bm2cp.models.parts.AgentContext`.
   A communication that needs confidence maps gets the head's scores on each agent's own map
   (``confidence_input="features"``) or on that map fused with itself alone (``"fused_alone"``: each agent as a
   one-agent sample). The second is what the head is trained on wherever an ego fuses nothing: a learned
@@ -25,9 +28,13 @@ import torch
 from torch import nn
 
 from bm2cp.data.sample import Batch, CameraBatch
-from bm2cp.models.comm.exchange import boxes_messages, exchange_points, merge_boxes, transform_boxes_torch
+from bm2cp.models.agent_gt import agent_frame_gt
+from bm2cp.models.comm.exchange import boxes_messages, exchange_points, merge_boxes
+from bm2cp.models.backbones.identity import IdentityBackbone
 from bm2cp.models.comm.receive import receive_bev
+from bm2cp.models.fusion.collab import fused_features
 from bm2cp.models.parts import (
+    AgentContext,
     AgentFeatures,
     AuxiliaryLoss,
     BEVBackbone,
@@ -66,6 +73,8 @@ def select_agents(batch: Batch, index: Sequence[int]) -> Batch:
         has_camera=batch.has_camera[idx.to(batch.has_camera.device)],
         gt_boxes=batch.gt_boxes,
         samples=batch.samples,
+        is_infrastructure=batch.is_infrastructure[idx.to(batch.is_infrastructure.device)],
+        time_delay=batch.time_delay[idx.to(batch.time_delay.device)],
     )
 
 
@@ -90,6 +99,10 @@ class CollaborativeDetector(nn.Module):
         share: what crosses the link (module docstring).
         communication, fusion: required for ``share="features"``.
         aux_loss: optional extra loss (e.g. depth supervision).
+        ego_backbone: network between what an ego detects on and the head: the fused ego map
+            (``share="features"``), the ego's own or merged map (``none``, ``points``) or each agent's map
+            (``boxes``); None is the identity. With it, ``backbone`` runs per agent before the link (the
+            identity for F-Cooper's fusion of pillar features, which then sends pillar cells).
     """
 
     def __init__(
@@ -105,8 +118,14 @@ class CollaborativeDetector(nn.Module):
         fusion: CollabFusion | None = None,
         aux_loss: AuxiliaryLoss | None = None,
         confidence_input: ConfidenceInput = "features",
+        ego_backbone: BEVBackbone | None = None,
     ) -> None:
         super().__init__()
+        if ego_backbone is not None and communication is not None and communication.needs_confidence:
+            raise ValueError("a communication that needs the head's confidence cannot precede the ego backbone")
+        if (fusion is not None and fusion.needs_context and communication is not None
+                and communication.needs_confidence and confidence_input == "fused_alone"):
+            raise ValueError("a fusion that needs the agents' context cannot score the fused_alone confidence maps")
         if confidence_input not in CONFIDENCE_INPUTS:
             raise ValueError(f"confidence_input must be one of {CONFIDENCE_INPUTS}, got {confidence_input!r}")
         if lidar_encoder is None and camera_encoder is None:
@@ -123,6 +142,7 @@ class CollaborativeDetector(nn.Module):
         self.camera_encoder = camera_encoder
         self.modal_fusion = modal_fusion
         self.backbone = backbone
+        self.ego_backbone = IdentityBackbone(channels=backbone.out_channels) if ego_backbone is None else ego_backbone
         self.communication = communication
         self.fusion = fusion
         self.head = head
@@ -154,14 +174,17 @@ class CollaborativeDetector(nn.Module):
         egos = sample_offsets(batch.record_len)
         if self.share == "none":
             feats, cam = self.encode([batch.points[i] for i in egos], select_agents(batch, egos))
+            feats = self.ego_backbone(feats)  # what the ego detects on (the identity unless fusing before it)
             return ModelOutput(head=self.head(feats.bev, feats.grid), messages=[[] for _ in range(b)], camera=cam)
         if self.share == "points":
             merged, messages = exchange_points(batch.points, batch.record_len, batch.to_ego, self.lidar_encoder.grid)
             feats, _ = self.encode(merged, None)
+            feats = self.ego_backbone(feats)
             return ModelOutput(head=self.head(feats.bev, feats.grid), messages=messages)
         feats, cam = self.encode(batch.points, batch)
         extra = cam.messages if cam is not None and cam.messages else [[] for _ in range(b)]
         if self.share == "boxes":
+            feats = self.ego_backbone(feats)  # every agent detects alone, as its own ego
             agent_head = self.head(feats.bev, feats.grid)
             ego_rows = set(egos)
             valid = feats.valid.tolist()
@@ -179,13 +202,17 @@ class CollaborativeDetector(nn.Module):
             confidence = agent_head.confidence()
         comm = self.communication(feats, record_len=batch.record_len, to_ego=batch.to_ego, confidence=confidence)
         maps, mask = receive_bev(feats, comm, batch.record_len)
-        fused = self.fusion(maps, mask, batch.record_len)
+        context = {} if not self.fusion.needs_context else {"context": AgentContext(
+            is_infrastructure=batch.is_infrastructure, time_delay=batch.time_delay, agent_weights=comm.agent_weights)}
+        ego = self.ego_backbone(fused_features(self.fusion(maps, mask, batch.record_len, **context), feats.grid))
         return ModelOutput(
-            head=self.head(fused, feats.grid),
+            head=self.head(ego.bev, ego.grid),
             messages=[e + m for e, m in zip(extra, comm.messages)],
             agent_head=agent_head,
             comm_mask=comm.mask,
             camera=cam,
+            importance=comm.importance,
+            fused=ego.bev,
         )
 
     def _confidence_maps(self, bev: torch.Tensor) -> torch.Tensor:
@@ -198,22 +225,7 @@ class CollaborativeDetector(nn.Module):
 
     def _agent_gt(self, batch: Batch) -> list[torch.Tensor]:
         """Each agent's GT in its own frame (late fusion's single-agent supervision)."""
-        out = []
-        for bi, (start, n) in enumerate(zip(sample_offsets(batch.record_len), batch.record_len.tolist())):
-            gt = batch.gt_boxes[bi]
-            for j in range(int(n)):
-                if j == 0:
-                    out.append(gt)
-                    continue
-                if bi < len(batch.samples):
-                    t = torch.as_tensor(batch.samples[bi].to_ego_clean[j], dtype=torch.float32, device=gt.device)
-                else:
-                    t = batch.to_ego[start + j].float().to(gt.device)
-                g = transform_boxes_torch(gt.float(), torch.linalg.inv(t))
-                x0, y0, _, x1, y1, _ = self.head.grid.pc_range
-                keep = (g[:, 0] >= x0) & (g[:, 0] < x1) & (g[:, 1] >= y0) & (g[:, 1] < y1)
-                out.append(g[keep])
-        return out
+        return agent_frame_gt(batch, self.head.grid)
 
     def loss(self, output: ModelOutput, batch: Batch) -> LossOutput:
         if output.head is not None:

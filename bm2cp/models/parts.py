@@ -110,8 +110,9 @@ class AgentFeatures:
         bev: (A_tot, C, ny, nx) float BEV features on ``grid``; zeros where an agent has no data.
         grid: the grid of ``bev`` (of its ``(ny, nx)``; ``voxels`` use ``grid.nz`` layers).
         valid: (A_tot,) bool, False for an agent without the producing sensor(s).
-        occupancy: (A_tot, 1, ny, nx) float in [0, 1]: 1 where the sensor saw something (non-empty pillar,
-            lifted camera mass); all zeros for an invalid agent.
+        occupancy: (A_tot, 1, ny, nx) float in [0, 1]: 1 where the sensor covers the cell (LiDAR: non-empty
+            pillar; camera: inside a valid camera's lifted frustum, whatever its predicted depth); all zeros for
+            an invalid agent.
         voxels: optional (A_tot, C_v, nz, ny, nx) features before the collapse to BEV, for voxel-space modal
             fusion (BM2CP); ``None`` when the producer does not keep them.
         modality: optional (A_tot, 1, ny, nx) int64 :class:`CellModality` of each cell, set by modal fusion.
@@ -179,11 +180,36 @@ class CommOutput:
         mask: (A_tot, 1, ny, nx) float: 1 on the cells whose features the ego fuses (a collaborator's sent
             cells; every cell for the ego, which needs no link to itself). Multiply-through keeps gradients
             for soft masks.
-        messages: per sample, the messages its collaborators sent to its ego (no message from the ego).
+        messages: per sample, the messages of its links: what its collaborators sent its ego, and what the ego
+            sent them where a handshake needs it (When2com's ``request``); all are counted as communication.
+        importance: optional (A_tot, 1, ny, nx) logits of a communication's own importance map (BM2CP's
+            ``f_cls``, trained by an auxiliary loss), every agent in its own frame.
+        agent_weights: optional (A_tot,) float fusion weight of each agent chosen by the communication
+            (When2com's attention ``a_j``, the ego's own included, 0 for an agent that takes no part); the
+            detector passes it to a fusion in :attr:`AgentContext.agent_weights`.
     """
 
     mask: torch.Tensor
     messages: list[list[Message]]
+    importance: torch.Tensor | None = None
+    agent_weights: torch.Tensor | None = None
+
+
+@dataclass
+class AgentContext:
+    """What a collaborative fusion may know of each agent besides its map (given when
+    :attr:`CollabFusion.needs_context` is True), rows as the A_tot axis of the features.
+
+    Attributes:
+        is_infrastructure: (A_tot,) bool, True for a roadside unit (``Batch.is_infrastructure``).
+        time_delay: (A_tot,) int64 frames by which the agent's data is older than its ego's (``Batch.time_delay``;
+            0 for the ego).
+        agent_weights: :attr:`CommOutput.agent_weights` of the communication, ``None`` when it gives none.
+    """
+
+    is_infrastructure: torch.Tensor
+    time_delay: torch.Tensor
+    agent_weights: torch.Tensor | None = None
 
 
 @dataclass
@@ -214,6 +240,9 @@ class ModelOutput:
         messages: per sample, what its collaborators sent the ego (BEV cells, points or boxes).
         comm_mask: optional (A_tot, 1, ny, nx) selected-cell mask of feature communication (for pictures).
         camera: the camera encoder's output when the model has one (depth logits for a depth loss).
+        importance: the communication's importance logits (:attr:`CommOutput.importance`), when it has them.
+        fused: optional (B, C, ny, nx) ego map the head reads after collaborative fusion (ego frames), for a
+            loss on the fused feature (DiscoNet's distillation); set by intermediate fusion.
     """
 
     head: HeadOutput | None
@@ -221,6 +250,8 @@ class ModelOutput:
     agent_head: HeadOutput | None = None
     comm_mask: torch.Tensor | None = None
     camera: CameraFeatures | None = None
+    importance: torch.Tensor | None = None
+    fused: torch.Tensor | None = None
 
 
 @dataclass
@@ -318,9 +349,11 @@ class CollabFusion(nn.Module, abc.ABC):
     ``forward(features, mask, record_len)``: ``features`` (A_tot, C, ny, nx) in each sample's *ego* frame
     (ego first per sample), ``mask`` (A_tot, 1, ny, nx) 1 where a map holds received data (0 outside the
     sender's view / unsent cells), ``record_len`` (B,). Returns (B, :attr:`out_channels`, ny, nx).
+    A fusion with :attr:`needs_context` True is called with a keyword ``context`` (:class:`AgentContext`) too.
     """
 
     out_channels: int
+    needs_context: bool = False
 
     @abc.abstractmethod
     def forward(self, features: torch.Tensor, mask: torch.Tensor, record_len: torch.Tensor) -> torch.Tensor: ...
@@ -374,6 +407,7 @@ def sample_offsets(record_len: torch.Tensor) -> list[int]:
 
 
 __all__ = [
+    "AgentContext",
     "AgentFeatures",
     "AuxiliaryLoss",
     "BEVBackbone",

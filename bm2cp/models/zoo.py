@@ -7,7 +7,7 @@ plus overrides of :class:`~bm2cp.models.config.DetectorConfig`). Builders in oth
 imported on the first lookup.
 
 Methods here: ``no_fusion``, ``late``, ``early``, ``fcooper`` (alias ``max``), ``concat``, ``attention``,
-``where2comm``.
+``where2comm``, ``v2vnet``, ``cobevt``, ``disconet``.
 """
 
 from __future__ import annotations
@@ -20,13 +20,19 @@ from typing import Any, Callable
 from torch import nn
 
 from bm2cp.errors import ConfigError
+from bm2cp.models.backbones.identity import IdentityBackbone
 from bm2cp.models.backbones.resnet_bev import ResNetBEVBackbone
 from bm2cp.models.comm.dense import DenseCommunication
+from bm2cp.models.comm.occupied import OccupiedCommunication
 from bm2cp.models.comm.where2comm import Where2commCommunication
 from bm2cp.models.config import DetectorConfig, detector_config
 from bm2cp.models.detector import CollaborativeDetector, ShareLevel
 from bm2cp.models.fusion.attention import AttentionFusion
+from bm2cp.models.fusion.cobevt import CoBEVTFusion
+from bm2cp.models.distill import DistillationLoss
 from bm2cp.models.fusion.collab import ConcatFusion, MaxFusion
+from bm2cp.models.fusion.disconet import DiscoFusion
+from bm2cp.models.fusion.v2vnet import V2VNetFusion
 from bm2cp.models.heads.anchor_head import AnchorHead
 from bm2cp.models.lidar.pillars import PillarEncoder
 from bm2cp.models.parts import BEVGridSpec, CollabFusion, Communication
@@ -120,23 +126,29 @@ def pointpillars(
     communication: Callable[[DetectorConfig], Communication] | None = None,
     fusion: Callable[[DetectorConfig, int], CollabFusion] | None = None,
     confidence_from_config: bool = False,
+    fuse_before_backbone: Callable[[DetectorConfig], bool] | None = None,
 ) -> CollaborativeDetector:
     """A PointPillars detector with the given collaboration parts (``confidence_from_config``: the
-    communication's confidence maps are scored as ``comm.confidence_input`` says; else on the raw maps)."""
+    communication's confidence maps are scored as ``comm.confidence_input`` says; else on the raw maps;
+    ``fuse_before_backbone``: True fuses the pillar maps and runs the backbone on the fused ego map)."""
     cfg = detector_config(params)
     encoder = pillar_encoder(cfg)
-    backbone = bev_backbone(cfg, in_channels=encoder.out_channels)
-    head_grid = encoder.grid.downsample(backbone.stride)
-    c = backbone.out_channels
+    network = bev_backbone(cfg, in_channels=encoder.out_channels)
+    head_grid = encoder.grid.downsample(network.stride)
+    if fuse_before_backbone is not None and fuse_before_backbone(cfg):
+        backbone, ego_backbone = IdentityBackbone(channels=encoder.out_channels), network
+    else:
+        backbone, ego_backbone = network, None
+    c = network.out_channels
     try:
-        fuse = None if fusion is None else fusion(cfg, c)
+        fuse = None if fusion is None else fusion(cfg, backbone.out_channels)
     except ValueError as exc:
         raise ConfigError(f"fusion: {exc}") from None
     confidence = cfg.comm.confidence_input if confidence_from_config else "features"  # checked by its config type
     return CollaborativeDetector(
         lidar_encoder=encoder, backbone=backbone, head=anchor_head(cfg, in_channels=c, grid=head_grid),
         share=share, communication=None if communication is None else communication(cfg), fusion=fuse,
-        confidence_input=confidence,
+        confidence_input=confidence, ego_backbone=ego_backbone,
     )
 
 
@@ -162,9 +174,17 @@ def early(params: dict[str, Any]) -> CollaborativeDetector:
 @register("fcooper")
 @register("max")
 def fcooper(params: dict[str, Any]) -> CollaborativeDetector:
-    """F-Cooper: dense BEV features, element-wise max fusion."""
-    return pointpillars(params, share="features", communication=lambda cfg: DenseCommunication(),
-                        fusion=lambda cfg, c: MaxFusion(channels=c))
+    """F-Cooper: element-wise max fusion where ``fusion.fcooper_stage`` says (``FusionConfig``): over the
+    non-empty pillars the collaborators send, before the backbone (the original's VFF, default), or over
+    dense backbone outputs (OpenCOOD's re-implementation)."""
+    def before(cfg: DetectorConfig) -> bool:
+        return cfg.fusion.fcooper_stage == "pillars"
+
+    def communication(cfg: DetectorConfig) -> Communication:
+        return OccupiedCommunication() if before(cfg) else DenseCommunication()
+
+    return pointpillars(params, share="features", communication=communication,
+                        fusion=lambda cfg, c: MaxFusion(channels=c), fuse_before_backbone=before)
 
 
 @register("concat")
@@ -187,3 +207,36 @@ def where2comm(params: dict[str, Any]) -> CollaborativeDetector:
     return pointpillars(params, share="features", communication=where2comm_communication,
                         fusion=lambda cfg, c: AttentionFusion(channels=c, heads=cfg.fusion.attention_heads),
                         confidence_from_config=True)
+
+
+@register("v2vnet")
+def v2vnet(params: dict[str, Any]) -> CollaborativeDetector:
+    """V2VNet: dense BEV features, K rounds of masked mean messages and ConvGRU updates (``fusion.v2vnet``)."""
+    return pointpillars(params, share="features", communication=lambda cfg: DenseCommunication(),
+                        fusion=lambda cfg, c: V2VNetFusion(channels=c, rounds=cfg.fusion.v2vnet.rounds,
+                                                           kernel=cfg.fusion.v2vnet.kernel))
+
+
+@register("cobevt")
+def cobevt(params: dict[str, Any]) -> CollaborativeDetector:
+    """CoBEVT: dense BEV features, fused axial (local window + dilated grid) attention over agents x cells."""
+    def fusion(cfg: DetectorConfig, c: int) -> CoBEVTFusion:
+        f = cfg.fusion.cobevt
+        return CoBEVTFusion(channels=c, depth=f.depth, window=f.window, dim_head=f.dim_head,
+                            ffn_ratio=f.ffn_ratio, dropout=f.dropout, max_agents=f.max_agents)
+
+    return pointpillars(params, share="features", communication=lambda cfg: DenseCommunication(), fusion=fusion)
+
+
+@register("disconet")
+def disconet(params: dict[str, Any]) -> CollaborativeDetector:
+    """DiscoNet: dense BEV features, per-cell edge weights softmaxed over agents (``fusion.disconet``), trained
+    against a frozen early-fusion teacher (``distill``: its run folder, loaded for training only)."""
+    model = pointpillars(params, share="features", communication=lambda cfg: DenseCommunication(),
+                         fusion=lambda cfg, c: DiscoFusion(channels=c, hidden=cfg.fusion.disconet.hidden,
+                                                           bn_momentum=cfg.bn_momentum))
+    distill = detector_config(params).distill
+    if distill.weight > 0:  # the detector adds the loss's terms to the task loss (CollaborativeDetector.loss)
+        model.aux_loss = DistillationLoss(teacher=distill.teacher, weight=distill.weight, grid=model.head.grid,
+                                          channels=model.fusion.out_channels)
+    return model

@@ -6,9 +6,11 @@ Modules, in the order data flows:
 - ``meshes`` / ``vehicles`` / ``world``: triangle soups with materials and ids; car / SUV / van / truck / bus
   models from parts; buildings, walls, trees, poles, parked vehicles.
 - ``traffic``: lane following, IDM car-following, red lights; ``VehicleSnapshot`` per step (10 Hz).
-- ``agents``: connected vehicles near each other and roadside units at intersections.
+- ``agents``: connected vehicles near each other (each with its LiDAR model) and roadside units at
+  intersections; sensors mounted above each carrier's roof.
 - ``scene``: one Embree scene per frame, batched casts, own-body exclusion.
 - ``materials`` / ``lidar`` / ``camera``: surface properties, LiDAR sweeps, shaded RGB + GT depth.
 - ``scenario``: one scenario over time -> ``SimFrame`` (a ``ScenarioFrame`` plus ``FrameTruth``).
-- ``runner``: processes, shards, resume, the format writers. ``stats``: realism statistics.
+- ``runner``: processes, shards, resume, the format writers. ``stats``: realism statistics;
+  ``camera_value``: GT boxes the ego cameras see but its LiDAR barely hits, read from a written dataset.
 """

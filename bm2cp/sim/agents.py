@@ -55,19 +55,26 @@ class AgentSpec:
         i = int(np.flatnonzero(snap.ids == self.vehicle_id)[0])
         return snap.poses[i], OwnBody(self.vehicle_id, snap.poses[i], snap.models[i].size)
 
-    def lidar_pose(self, carrier: np.ndarray) -> np.ndarray:
-        """LiDAR -> world."""
+    def lidar_pose(self, carrier: np.ndarray, body: OwnBody) -> np.ndarray:
+        """LiDAR -> world: ``(mount_x, mount_y)`` in the carrier frame, ``roof_clearance`` above the carrier's top
+        (``body.size[2]``: a vehicle's roof, an RSU's housing)."""
         m = np.eye(4)
-        if self.is_infrastructure:
-            m[:3, 3] = (0.0, 0.0, self.rsu_height + 0.2 + self.lidar.mount_z)  # just above the housing
-        else:
-            m[:3, 3] = (self.lidar.mount_x, self.lidar.mount_y, self.lidar.mount_z)
+        m[:3, 3] = (self.lidar.mount_x, self.lidar.mount_y, float(body.size[2]) + self.lidar.roof_clearance)
         return carrier @ m
 
-    def camera_poses(self, carrier: np.ndarray) -> list[np.ndarray]:
-        """OpenCV camera -> world for each camera."""
-        mount = self.lidar_pose(carrier) if self.is_infrastructure else carrier
-        return [mount @ camera_to_mount(c) for c in self.cameras]
+    def camera_poses(self, carrier: np.ndarray, body: OwnBody) -> list[np.ndarray]:
+        """OpenCV camera -> world for each camera (RSU: mounted in the LiDAR frame; vehicle: in the body frame,
+        ``above_roof`` cameras with their height counted from the roof)."""
+        if self.is_infrastructure:
+            mount = self.lidar_pose(carrier, body)
+            return [mount @ camera_to_mount(c) for c in self.cameras]
+        out = []
+        for c in self.cameras:
+            m = camera_to_mount(c)
+            if c.above_roof:
+                m[2, 3] += float(body.size[2])
+            out.append(carrier @ m)
+        return out
 
 
 def _rsu(world: StaticWorld, near_xy: np.ndarray, k: int, cfg: SimConfig, rng: np.random.Generator,
@@ -97,6 +104,18 @@ def _rsu(world: StaticWorld, near_xy: np.ndarray, k: int, cfg: SimConfig, rng: n
     mesh = M.merge([pole, housing]).transformed(pose)
     return AgentSpec(agent_id=agent_id, is_infrastructure=True, lidar=cfg.rsu_lidar, cameras=list(cfg.rsu_cameras),
                      structure_id=sid, rsu_pose=pose, rsu_mesh=mesh, rsu_height=h)
+
+
+def assign_lidars(specs: list[AgentSpec], *, cfg: SimConfig, rng: np.random.Generator) -> None:
+    """Give each CAV ``cfg.sparse_lidar`` with probability ``cfg.agents.sparse_lidar_prob`` (in place).
+
+    One draw per CAV whatever the probability, so the choice of one agent never shifts another's.
+    """
+    for spec in specs:
+        if spec.is_infrastructure:
+            continue
+        if rng.random() < cfg.agents.sparse_lidar_prob and cfg.sparse_lidar is not None:
+            spec.lidar = cfg.sparse_lidar
 
 
 def choose_agents(*, cfg: SimConfig, world: StaticWorld, snap: VehicleSnapshot,

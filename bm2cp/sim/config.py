@@ -24,6 +24,13 @@ class LidarConfig:
     through a negative ``fov_down`` instead. Dropout follows CARLA: a general random drop plus a drop whose
     probability rises linearly from 0 at ``dropoff_intensity_limit`` to ``dropoff_zero_intensity`` at
     intensity 0.
+
+    Mounting: ``mount_x`` / ``mount_y`` in the carrier's body frame; the height is ``roof_clearance`` above the
+    carrier's top (a vehicle's roof, i.e. its box height, or an RSU's housing), so every vehicle class sees
+    over its own roof. The default 0.42 m is OPV2V's rig: its LiDAR at 1.9 m on CARLA's Lincoln MKZ, whose roof
+    is 1.48 m high (KITTI's Velodyne sits 0.2-0.3 m above its Passat's roof, nuScenes' about 0.28 m above its
+    Zoe's). A fixed height instead would hide the ground behind the roof of a tall carrier, since the sensor
+    drops its own-body returns.
     """
 
     channels: int = 32
@@ -34,7 +41,7 @@ class LidarConfig:
     min_range: float = 0.8
     mount_x: float = 0.0
     mount_y: float = 0.0
-    mount_z: float = 1.9
+    roof_clearance: float = 0.42
     noise_std: float = 0.02
     dropoff_general_rate: float = 0.1
     dropoff_intensity_limit: float = 0.2
@@ -46,6 +53,8 @@ class LidarConfig:
             raise ValueError("lidar needs channels >= 1, azimuth_resolution > 0 and max_range > min_range")
         if self.fov_up <= self.fov_down:
             raise ValueError(f"lidar fov_up {self.fov_up} must exceed fov_down {self.fov_down}")
+        if self.roof_clearance < 0:
+            raise ValueError(f"lidar roof_clearance {self.roof_clearance} must be >= 0 (above the carrier's top)")
 
 
 @dataclass
@@ -53,7 +62,9 @@ class CameraConfig:
     """A pinhole camera: image size, focal length in pixels (principal point at the image centre), mount pose.
 
     ``yaw`` / ``pitch`` (degrees, ours: yaw CCW about z, pitch positive = nose down) rotate the camera's viewing
-    direction away from the mount frame's x axis.
+    direction away from the mount frame's x axis. ``above_roof`` (vehicles only): ``z`` is the height above the
+    carrier's roof (box top) instead of above the ground, for cameras on the roof rack beside the LiDAR, so they
+    stay on the body of every vehicle class (an RSU's cameras are mounted in its LiDAR frame already).
     """
 
     name: str = "camera0"
@@ -65,6 +76,7 @@ class CameraConfig:
     z: float = 1.0
     yaw: float = 0.0
     pitch: float = 0.0
+    above_roof: bool = False
 
     def __post_init__(self) -> None:
         if self.width < 8 or self.height < 8 or self.focal <= 0:
@@ -117,7 +129,11 @@ class TrafficConfig:
 
 @dataclass
 class AgentsConfig:
-    """Connected vehicles (CAVs) and roadside units (RSUs)."""
+    """Connected vehicles (CAVs) and roadside units (RSUs).
+
+    ``sparse_lidar_prob``: each CAV carries :attr:`SimConfig.sparse_lidar` instead of :attr:`SimConfig.lidar`
+    with this probability, drawn per CAV and scenario (real fleets mix LiDAR models).
+    """
 
     min_cavs: int = 2
     max_cavs: int = 4
@@ -125,10 +141,13 @@ class AgentsConfig:
     rsu_prob: float = 0.3
     rsu_height: float = 5.5
     rsu_offset: float = 1.0
+    sparse_lidar_prob: float = 0.0
 
     def __post_init__(self) -> None:
         if not 1 <= self.min_cavs <= self.max_cavs:
             raise ValueError("agents need 1 <= min_cavs <= max_cavs")
+        if not 0.0 <= self.sparse_lidar_prob <= 1.0:
+            raise ValueError(f"agents.sparse_lidar_prob {self.sparse_lidar_prob} must lie in [0, 1]")
 
 
 @dataclass
@@ -157,13 +176,21 @@ class SimConfig:
     traffic: TrafficConfig = field(default_factory=TrafficConfig)
     agents: AgentsConfig = field(default_factory=AgentsConfig)
     lidar: LidarConfig = field(default_factory=LidarConfig)
-    rsu_lidar: LidarConfig = field(default_factory=lambda: LidarConfig(fov_up=0.0, fov_down=-40.0, mount_z=0.0))
+    sparse_lidar: LidarConfig | None = None
+    rsu_lidar: LidarConfig = field(default_factory=lambda: LidarConfig(fov_up=0.0, fov_down=-40.0))
     cameras: list[CameraConfig] = field(default_factory=list)
     rsu_cameras: list[CameraConfig] = field(default_factory=list)
     render: RenderConfig = field(default_factory=RenderConfig)
     frame_stride: int = 1
     pcd_encoding: Literal["ascii", "binary"] = "binary"
     write_depth: bool = True
+
+    def __post_init__(self) -> None:
+        if self.agents.sparse_lidar_prob > 0 and self.sparse_lidar is None:
+            raise ValueError("agents.sparse_lidar_prob > 0 needs a sparse_lidar")
+        roof = [c.name for c in self.rsu_cameras if c.above_roof]
+        if roof:
+            raise ValueError(f"rsu_cameras {roof}: above_roof applies to vehicles (RSU cameras sit in the LiDAR frame)")
 
 
 def preset_names() -> list[str]:

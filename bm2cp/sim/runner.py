@@ -70,9 +70,11 @@ def _check_config(out: Path, cfg: SimConfig) -> None:
     tmp.replace(path)
 
 
-def _protocol(cfg: SimConfig, spec: ScenarioSpec) -> dict:
+def _protocol(cfg: SimConfig, spec: ScenarioSpec, sim: ScenarioSimulator) -> dict:
+    """The scenario's settings, with the LiDAR channels each agent carries (the per-CAV draw)."""
     return {"simulator": "bm2cp.sim", "preset": cfg.name, "seed": spec.seed, "split": spec.split,
-            "index": spec.index, "frames": spec.frames, "frame_rate_hz": 10, "config": config_to_dict(cfg)}
+            "index": spec.index, "frames": spec.frames, "frame_rate_hz": 10, "config": config_to_dict(cfg),
+            "agent_lidar_channels": {int(a.agent_id): int(a.lidar.channels) for a in sim.agents}}
 
 
 def _opv2v_job(args: tuple[SimConfig, ScenarioSpec, str], on_frame=None) -> tuple[str, int]:
@@ -88,7 +90,7 @@ def _opv2v_job(args: tuple[SimConfig, ScenarioSpec, str], on_frame=None) -> tupl
         n += 1
         if on_frame is not None:
             on_frame()
-    writer.write_protocol(spec.split, spec.name, _protocol(cfg, spec))
+    writer.write_protocol(spec.split, spec.name, _protocol(cfg, spec, sim))
     _mark_done(Path(out), spec)
     return spec.name, n
 

@@ -21,7 +21,7 @@ import numpy as np
 
 from bm2cp.data.types import AgentFrame, CameraView, ScenarioFrame
 from bm2cp.geometry.poses import relative_transform
-from bm2cp.sim.agents import AgentSpec, choose_agents
+from bm2cp.sim.agents import AgentSpec, assign_lidars, choose_agents
 from bm2cp.sim.camera import camera_rays, intrinsic_of, render_cameras
 from bm2cp.sim.config import SimConfig
 from bm2cp.sim.lidar import scan
@@ -102,7 +102,8 @@ class ScenarioSimulator:
     def __init__(self, *, cfg: SimConfig, spec: ScenarioSpec, keep_scene: bool = False) -> None:
         self.cfg, self.spec, self.keep_scene = cfg, spec, keep_scene
         ss = np.random.SeedSequence(spec.seed)
-        world_ss, traffic_ss, agent_ss, noise_ss = ss.spawn(4)
+        # The LiDAR-model stream is the fifth child: the first four (spawned by index) stay what they were.
+        world_ss, traffic_ss, agent_ss, noise_ss, rig_ss = ss.spawn(5)
         self.world = build_world(cfg=cfg.world, traffic=cfg.traffic, rng=np.random.default_rng(world_ss))
         self.traffic = Traffic(world=self.world, cfg=cfg.traffic, rng=np.random.default_rng(traffic_ss))
         for _ in range(cfg.traffic.warmup_steps):
@@ -110,6 +111,7 @@ class ScenarioSimulator:
         agent_rng = np.random.default_rng(agent_ss)
         self.agents: list[AgentSpec] = choose_agents(cfg=cfg, world=self.world, snap=self.traffic.snapshot(),
                                                      rng=agent_rng)
+        assign_lidars(self.agents, cfg=cfg, rng=np.random.default_rng(rig_ss))
         # Readers take agent folders in name order (OpenCOOD's) and call the first the ego: give the chosen
         # CAVs their ids in that order so the ego that was picked for its neighbours stays the ego.
         chosen = [a.vehicle_id for a in self.agents if a.vehicle_id is not None]
@@ -153,7 +155,7 @@ class ScenarioSimulator:
         faces, object_images = [], []
         for a_idx, spec in enumerate(self.agents):
             carrier, body = spec.body(snap)
-            lidar_pose = spec.lidar_pose(carrier)
+            lidar_pose = spec.lidar_pose(carrier, body)
             sweep = scan(scene=scene, world=self.world, cfg=spec.lidar, lidar_pose=lidar_pose, body=body,
                          rng=self.noise_rng)
             faces.append(sweep.face)
@@ -165,7 +167,7 @@ class ScenarioSimulator:
             if not spec.cameras:
                 object_images.append([])
             if spec.cameras:
-                cam_world = spec.camera_poses(carrier)
+                cam_world = spec.camera_poses(carrier, body)
                 renders = render_cameras(scene=scene, world=self.world, rays=self.rays[a_idx], cam_to_world=cam_world,
                                          body=body, sun=self.sun, cfg=self.cfg.render, rng=self.noise_rng)
                 cams = []

@@ -8,7 +8,8 @@ from bm2cp.models.parts import CellModality
 from bm2cp.models.zoo import build_model
 from bm2cp_testkit import make_batch
 
-TINY = {"camera": {"widths": [8, 16, 16], "head_channels": 16, "num_bins": 12}, "modal": {"token_grid": [4, 8]}}
+TINY = {"camera": {"widths": [8, 16, 16], "head_channels": 16, "num_bins": 12, "depth_loss_weight": 1.0},
+        "modal": {"token_grid": [4, 8]}}
 SENSORS = {"lidar": (True, False), "camera": (False, True), "both": (True, True)}
 
 
@@ -46,7 +47,7 @@ def test_forward_backward_with_every_missing_sensor_combination(model, ego, near
     cam = out.camera
     assert cam is None or isinstance(cam, BM2CPCameraFeatures)
     if ego == nearby != "both":
-        conf = out.agent_head.confidence()
+        conf = torch.sigmoid(out.importance)
         assert bool(torch.all(conf[1:][out.comm_mask[1:] > 0] > 0.5))
 
 
@@ -118,6 +119,24 @@ def test_config_presets_overrides_and_errors():
     assert (cfg.bm2cp.camera.depth_mode, cfg.bm2cp.camera.num_bins, cfg.bm2cp.collab.strategy) == ("ego", 98, "max")
     assert cfg.bm2cp.modal.strategy == "biased"  # untouched sections keep the preset
     for bad in ({"cameraa": {}}, {"comm": {}}, {"camera": {"depth_mode": "bogus"}}, {"scale": "huge"},
-                {"camera": {"d_min": 60.0}}):
+                {"camera": {"d_min": 60.0}}, {"camera": {"occupancy_eps": 0.01}}, {"camera": {"z_range": [1.0, -3.0]}}):
         with pytest.raises(ConfigError):
             bm2cp_config(bad)
+
+
+def test_depth_loss_is_off_by_default_and_the_frustum_spans_the_grid_z():
+    from bm2cp.models.bm2cp_config import CameraSettings, bm2cp_config
+
+    for scale in ("lite", "full"):
+        cfg = bm2cp_config({"scale": scale})
+        assert cfg.bm2cp.camera.depth_loss_weight == CameraSettings().depth_loss_weight == 0.0
+        assert cfg.bm2cp.camera.z_range is None
+    small = {k: v for k, v in TINY.items() if k != "camera"} | {"camera": {**TINY["camera"], "depth_loss_weight": 0.0}}
+    m = build_model("bm2cp", small)
+    grid = m.lidar_encoder.grid
+    assert m.camera_encoder.z_range == (grid.pc_range[2], grid.pc_range[5])
+    batch = make_batch(record_len=(2,), num_points=600, seed=4)
+    loss = m.loss(m(batch), batch)
+    assert "depth" not in loss.terms
+    m = build_model("bm2cp", {**small, "camera": {**small["camera"], "z_range": [-2.0, 0.0]}})
+    assert m.camera_encoder.z_range == (-2.0, 0.0)

@@ -92,3 +92,24 @@ def test_resume_after_kill_9(reference, tmp_path):
     assert _train_losses(run) == _train_losses(reference)
     a, b = _final_weights(reference), _final_weights(run)
     assert all(torch.equal(a[k], b[k]) for k in a)
+
+
+def test_init_from_starts_a_fresh_run_from_given_weights(reference, tmp_path):
+    """``model.init_from``: a fresh run's first weights are the file's; a resumed run ignores it."""
+    weights = CheckpointManager(directory=reference / "checkpoints").last() / "model.safetensors"
+    cfg = tiny_config(ckpt_interval=2)
+    cfg.model.init_from = str(weights)
+    cfg.optim.lr = 0.0  # Adam with lr 0 leaves the weights as loaded
+    run = tmp_path / "run"
+    train(cfg, run_dir=run, factory=tiny_factory)
+    a, b = load_file(str(weights)), _final_weights(run)
+    assert all(torch.equal(a[k], b[k]) for k in a)
+    scratch = tiny_config(ckpt_interval=2, seed=5)
+    scratch.optim.lr = 0.0
+    train(scratch, run_dir=tmp_path / "scratch", factory=tiny_factory)
+    assert not all(torch.equal(a[k], v) for k, v in _final_weights(tmp_path / "scratch").items())
+    cfg.model.init_from = str(tmp_path / "missing.safetensors")
+    from bm2cp.errors import BM2CPError
+
+    with pytest.raises(BM2CPError, match="missing.safetensors"):
+        train(cfg, run_dir=tmp_path / "bad", factory=tiny_factory)

@@ -66,7 +66,8 @@ SMALL_DETECTOR = {
     "backbone": {"layers": [1, 1, 1], "filters": [16, 32, 64], "upsample_filters": [16, 16, 16]},
 }
 #: BM2CP on top: a narrow image encoder, 16 depth bins, LiDAR tokens of 10 x 10 cells.
-SMALL_BM2CP = {**SMALL_DETECTOR, "camera": {"widths": [8, 16, 16], "head_channels": 16, "num_bins": 16},
+SMALL_BM2CP = {**SMALL_DETECTOR, "camera": {"widths": [8, 16, 16], "head_channels": 16, "num_bins": 16,
+                                            "depth_loss_weight": 1.0},
                "modal": {"token_grid": [4, 8]}}
 IMAGE_SIZE = [64, 96]
 

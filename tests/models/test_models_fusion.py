@@ -134,14 +134,71 @@ def test_attention_ignores_masked_agents_and_has_heads():
     assert torch.allclose(att(f2, mask, torch.tensor([3])), base, atol=1e-5)
     two = att(f[:2], mask[:2], torch.tensor([2]))
     assert torch.allclose(two, base, atol=1e-5)
-    # Reference: one cell by hand with explicit per-head softmax.
+    # Reference: one cell by hand in float64 (LayerNorm of the q / k inputs, explicit per-head softmax).
     ca: CellAttention = att.attention
-    x = f[:2, :, 1, 2]  # (A, C)
-    lin = lambda conv, v: conv.weight[:, :, 0, 0] @ v + conv.bias
-    q, k, v = lin(ca.q, x[0]).view(4, 2), torch.stack([lin(ca.k, a) for a in x]).view(2, 4, 2), torch.stack([lin(ca.v, a) for a in x]).view(2, 4, 2)
+    x = f[:2, :, 1, 2].double()  # (A, C)
+    lin = lambda conv, v: conv.weight[:, :, 0, 0].double() @ v + conv.bias.double()
+    n = (x - x.mean(1, keepdim=True)) / torch.sqrt(x.var(1, unbiased=False, keepdim=True) + 1e-5)
+    q, k = lin(ca.q, n[0]).view(4, 2), torch.stack([lin(ca.k, a) for a in n]).view(2, 4, 2)
+    v = torch.stack([lin(ca.v, a) for a in x]).view(2, 4, 2)
     w = torch.softmax((q[None] * k).sum(-1) / np.sqrt(2), dim=0)  # (A, heads)
     ref = x[0] + lin(ca.out, (w[..., None] * v).sum(0).reshape(8))
-    assert torch.allclose(two[0, :, 1, 2], ref, atol=1e-5)
+    assert torch.allclose(two[0, :, 1, 2].double(), ref, atol=1e-5)
+
+
+def test_attention_weights_do_not_depend_on_feature_scale():
+    """The q / k inputs are normalised per cell: scaling every agent's features leaves the weights unchanged."""
+    torch.manual_seed(0)
+    att = CellAttention(channels=16, heads=4)
+    x = torch.relu(torch.randn(2, 3, 16, 4, 5))
+    mask = torch.ones(2, 3, 1, 4, 5)
+    _, w = att.scores(x, mask)
+    for scale in (0.5, 4.0):  # (LayerNorm's epsilon makes smaller scales differ slightly)
+        assert torch.allclose(att.scores(x * scale, mask)[1], w, atol=1e-3)
+    assert (w - 1 / 3).abs().mean() > 0.05  # and the weights at init are not uniform
+
+
+def routing_batch(seed: int, *, scale: float = 0.3, channels: int = 16, latent: int = 4, size: int = 6):
+    """Agents (ego, informative, noise) at the same cells: the target is the first of a per-cell latent ``z``;
+    the informative agent and the ego (more noisily) encode ``z``, the noise agent an independent latent, all
+    as post-ReLU features of the same distribution, at about the lite backbone's per-channel scale."""
+    g = torch.Generator().manual_seed(seed)
+    proj = torch.randn(channels, latent, generator=torch.Generator().manual_seed(123)) / latent ** 0.5
+
+    def encode(z: torch.Tensor, noise: float) -> torch.Tensor:
+        x = torch.einsum("cr,brhw->bchw", proj, z) + noise * torch.randn(4, channels, size, size, generator=g)
+        return torch.relu(x + 0.3) * scale
+
+    z = torch.randn(4, latent, size, size, generator=g)
+    other = torch.randn(4, latent, size, size, generator=g)
+    x = torch.stack([encode(z, 1.0), encode(z, 0.1), encode(other, 0.1)], dim=1)
+    return x, z[:, :1]
+
+
+def test_attention_learns_to_weight_the_informative_agent():
+    """A short training of attention + linear read-out moves the weight from uniform to the informative agent."""
+    torch.manual_seed(0)
+    att = CellAttention(channels=16, heads=4)
+    read = torch.nn.Conv2d(16, 1, 1)
+    opt = torch.optim.Adam([*att.parameters(), *read.parameters()], lr=3e-3)
+    x_eval, _ = routing_batch(1000)
+    mask = torch.ones(4, 3, 1, 6, 6)
+
+    def weights() -> tuple[float, float]:
+        with torch.no_grad():
+            w = att.scores(x_eval, mask)[1]
+        return float(w[:, 1].mean()), float(w[:, 2].mean())
+
+    before = weights()
+    for step in range(200):
+        x, target = routing_batch(step)
+        loss = torch.nn.functional.mse_loss(read(att(x, mask)), target)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+    informative, noise = weights()
+    assert abs(before[0] - 1 / 3) < 0.05 and abs(before[1] - 1 / 3) < 0.05
+    assert informative > 0.45 and informative > 2.5 * noise, (before, (informative, noise))
 
 
 def test_where2comm_selection_rules():
@@ -218,7 +275,8 @@ TINY_CAMERA = {"camera": {"widths": [8, 16, 16], "head_channels": 16, "num_bins"
 def test_confidence_input(name, extra, source, tiny_batch):
     torch.manual_seed(0)
     section = "preference" if name == "bm2cp" else "comm"
-    model = build_model(name, {**TINY, **extra, section: {"confidence_input": source}}).eval()
+    choice = {"importance": "detection_head"} if name == "bm2cp" else {}  # bm2cp's own head reads no head scores
+    model = build_model(name, {**TINY, **extra, section: {"confidence_input": source, **choice}}).eval()
     with torch.no_grad():  # make the attention's residual branch matter, as after training
         model.fusion.attention.out.weight.mul_(20.0)
     seen = {}

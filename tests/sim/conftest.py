@@ -1,4 +1,4 @@
-"""A tiny simulator preset (small world, sparse LiDAR, two small cameras) shared by the sim tests."""
+"""A tiny simulator preset (small world, sparse LiDARs, two small cameras) shared by the sim tests."""
 
 import pytest
 
@@ -8,6 +8,7 @@ TINY = [
     "world.blocks_x=2", "world.blocks_y=2", "world.block_size_min=45.0", "world.block_size_max=55.0",
     "traffic.vehicles_per_100m=3.0", "traffic.warmup_steps=10",
     "lidar.channels=16", "lidar.azimuth_resolution=1.0", "lidar.max_range=60.0",
+    "sparse_lidar.channels=8", "sparse_lidar.azimuth_resolution=1.0",
     "rsu_lidar.channels=16", "rsu_lidar.azimuth_resolution=1.0",
     "agents.min_cavs=2", "agents.max_cavs=3",
     "cameras=[{name: camera0, width: 120, height: 90, focal: 50.35, x: 2.5, z: 1.0},"

@@ -17,6 +17,10 @@ data:
     rotation_deg: 45.0
     scale_range: [0.95, 1.05]
   image_size: [128, 256]   # H, W of camera inputs (used by camera models; LiDAR models do not read images)
+  # The 256x192 opv2v-lite images keep their scale (fx = fy = 107.4; resizing to 128x256 squashed fy to 72)
+  # and lose their top 64 rows: rows 64-191 hold 99.6 % of the pixels on GT objects within 50 m and the
+  # horizon (row 96 -> 32), measured on a simulated validate split.
+  resize_size: [192, 256]
   num_workers: 1
 model:
   name: attention

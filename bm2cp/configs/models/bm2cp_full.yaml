@@ -1,6 +1,7 @@
 # BM2CP at the paper's scale: overlays pointpillars_full.yaml (OPV2V range, 0.4 m pillars, 64 channels, ResNet
 # [3, 4, 5] backbone, head at stride 2). Camera (REFERENCES.md section 5): stride-8 encoder trained from scratch,
-# 48 LID bins over [2, 50] m (DAIR: num_bins 98, d_max 100), one camera Z cell over z -10..10 m.
+# 48 LID bins over [2, 50] m (DAIR: num_bins 98, d_max 100); one camera Z cell over the grid's z range (the
+# release's -10..10 m reaches past the detected volume) and no depth loss (CameraSettings).
 scale: full
 camera:
   enabled: true
@@ -11,18 +12,17 @@ camera:
   widths: [64, 96, 128]
   blocks_per_stage: 2
   head_channels: 128
-  z_range: [-10.0, 10.0]
-  occupancy_eps: 0.01
   depth_mode: all
   share_depth_with: all
-  depth_loss_weight: 1.0
 modal:
   strategy: biased
   num_heads: 8
   token_grid: [8, 32]      # LiDAR tokens of 24 x 22 pillars
-  filter_threshold: 0.5
+  filter_threshold: 0.5    # Eq. 5, hard at evaluation; training multiplies by the weight
 preference:
-  confidence_input: fused_alone   # the head scores each agent's map fused alone (PreferenceSettings)
+  importance: learned             # f_cls: BM2CP's calibrated importance head (PreferenceSettings)
+  importance_loss_weight: 1.0
+  confidence_input: fused_alone   # only for importance: detection_head
   hybrid_threshold: 0.0
   lidar_threshold: 0.5
   camera_threshold: 0.5

@@ -36,5 +36,20 @@ comm:
   smooth_sigma: 1.0
   random_topk_train: true
   confidence_input: fused_alone   # the head scores each agent's map fused alone (CollaborativeDetector)
+distill:               # disconet's early-fusion teacher (DistillConfig; weight: its default, 1e4 / 256 per cell)
+  teacher: ""          # run folder of the teacher (bm2cp train lite-early ...), set by the experiment; training only
 fusion:
   attention_heads: 4
+  fcooper_stage: pillars   # fcooper/max: max over pillar features before the backbone (F-Cooper VFF); backbone = OpenCOOD's
+  disconet:            # DiscoNet edge network 2C -> hidden -> 1 (1x1 convs)
+    hidden: [48, 12, 3]   # the field's 128, 32, 8 x 96 / 256 channels
+  v2vnet:              # V2VNet GNN (OpenCOOD point_pillar_v2vnet.yaml)
+    rounds: 2
+    kernel: 3
+  cobevt:              # CoBEVT fused axial attention (OpenCOOD point_pillar_cobevt.yaml)
+    depth: 3
+    window: 4          # P: H and W are zero-padded to multiples of P
+    dim_head: 32       # heads = channels / 32: 3 at the lite 96 channels
+    ffn_ratio: 1.0
+    dropout: 0.1
+    max_agents: 5

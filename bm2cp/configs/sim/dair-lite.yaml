@@ -1,5 +1,7 @@
 # DAIR-V2X-C-like setting at CPU scale: one vehicle and one roadside unit at an intersection, one front camera
 # each (480x270, focal scaled from the full preset's 1920x1080 / f = 1900 so the ~54 deg field of view is kept).
+# Sensors ride on the carrier: the LiDAR sits roof_clearance (LidarConfig default, OPV2V's 0.42 m) above
+# each vehicle's roof; the front camera sits 0.12 m above the roof (above_roof; 1.6 m on a 1.48 m car).
 name: dair-lite
 format: dair
 world: {layout: grid, blocks_x: 3, blocks_y: 3, block_size_min: 70.0, block_size_max: 95.0}
@@ -7,9 +9,10 @@ world: {layout: grid, blocks_x: 3, blocks_y: 3, block_size_min: 70.0, block_size
 traffic: {vehicles_per_100m: 3.5, class_weights: {car: 0.45, suv: 0.22, van: 0.15, truck: 0.1, bus: 0.08}}
 agents: {min_cavs: 1, max_cavs: 1, max_distance: 50.0, rsu_prob: 1.0}
 lidar: {channels: 32, fov_up: 7.0, fov_down: -16.0, azimuth_resolution: 0.4, max_range: 72.0,
-        mount_x: 0.0, mount_z: 1.9, noise_std: 0.02}
-rsu_lidar: {channels: 32, fov_up: 0.0, fov_down: -40.0, azimuth_resolution: 0.4, max_range: 72.0, mount_z: 0.0}
+        mount_x: 0.0, noise_std: 0.02}
+rsu_lidar: {channels: 32, fov_up: 0.0, fov_down: -40.0, azimuth_resolution: 0.4, max_range: 72.0}
 cameras:
-  - {name: front, width: 480, height: 270, focal: 475.0, x: 1.5, y: 0.0, z: 1.6, yaw: 0.0, pitch: 2.0}
+  - {name: front, width: 480, height: 270, focal: 475.0, x: 1.5, y: 0.0, z: 0.12, above_roof: true,
+     yaw: 0.0, pitch: 2.0}
 rsu_cameras:
   - {name: front, width: 480, height: 270, focal: 475.0, x: 0.0, y: 0.0, z: 0.0, yaw: 0.0, pitch: 14.0}

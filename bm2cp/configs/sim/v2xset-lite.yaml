@@ -1,16 +1,19 @@
 # opv2v-lite plus roadside units at intersections (V2XSet layout: RSU ids negative, same folder format).
+# Sensors ride on the carrier: the LiDAR sits roof_clearance (LidarConfig default, OPV2V's 0.42 m) above
+# each vehicle's roof; the side and rear cameras are on the roof rack (above_roof: OPV2V's 1.8 m / 1.5 m on
+# CARLA's 1.48 m Lincoln MKZ, i.e. 0.32 m / 0.02 m above the roof), the front camera on the bumper.
 name: v2xset-lite
 format: opv2v
 world: {layout: grid, blocks_x: 3, blocks_y: 3, block_size_min: 70.0, block_size_max: 95.0}
 traffic: {vehicles_per_100m: 2.2}
 agents: {min_cavs: 2, max_cavs: 4, max_distance: 50.0, rsu_prob: 1.0}
 lidar: {channels: 32, fov_up: 2.0, fov_down: -25.0, azimuth_resolution: 0.4, max_range: 72.0,
-        mount_x: -0.5, mount_z: 1.9, noise_std: 0.02}
-rsu_lidar: {channels: 32, fov_up: 0.0, fov_down: -40.0, azimuth_resolution: 0.4, max_range: 72.0, mount_z: 0.0}
+        mount_x: -0.5, noise_std: 0.02}
+rsu_lidar: {channels: 32, fov_up: 0.0, fov_down: -40.0, azimuth_resolution: 0.4, max_range: 72.0}
 cameras:
   - {name: camera0, width: 256, height: 192, focal: 107.40, x: 2.5, y: 0.0, z: 1.0, yaw: 0.0}
-  - {name: camera1, width: 256, height: 192, focal: 107.40, x: 0.0, y: -0.3, z: 1.8, yaw: -100.0}
-  - {name: camera2, width: 256, height: 192, focal: 107.40, x: 0.0, y: 0.3, z: 1.8, yaw: 100.0}
-  - {name: camera3, width: 256, height: 192, focal: 107.40, x: -2.0, y: 0.0, z: 1.5, yaw: 180.0}
+  - {name: camera1, width: 256, height: 192, focal: 107.40, x: 0.0, y: -0.3, z: 0.32, above_roof: true, yaw: -100.0}
+  - {name: camera2, width: 256, height: 192, focal: 107.40, x: 0.0, y: 0.3, z: 0.32, above_roof: true, yaw: 100.0}
+  - {name: camera3, width: 256, height: 192, focal: 107.40, x: -2.0, y: 0.0, z: 0.02, above_roof: true, yaw: 180.0}
 rsu_cameras:
   - {name: camera0, width: 256, height: 192, focal: 107.40, x: 0.0, y: 0.0, z: 0.0, yaw: 0.0, pitch: 15.0}

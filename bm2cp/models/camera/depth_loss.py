@@ -1,4 +1,5 @@
-"""Depth classification loss of the camera branch (the authors' release trains depth without any loss).
+"""Depth classification loss of the camera branch, an option (``camera.depth_loss_weight``, off by default: the
+paper and the authors' release train depth without any loss).
 
 Cross entropy of the predicted depth-bin logits against the projected LiDAR bins
 (:attr:`BM2CPCameraFeatures.depth_target`: own projection, plus nearby agents' where the own is missing in
@@ -35,7 +36,7 @@ class DepthLoss(AuxiliaryLoss):
     camera features gives no term.
     """
 
-    def __init__(self, *, weight: float = 1.0) -> None:
+    def __init__(self, *, weight: float) -> None:
         super().__init__()
         self.weight = float(weight)
 

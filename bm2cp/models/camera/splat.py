@@ -1,8 +1,8 @@
 """Splat: sum lifted frustum features into BEV cells (the Lift-Splat "cumsum trick", done as a scatter-add).
 
 Every frustum point carries a feature vector (image feature x depth probability). Points that land in the same
-BEV cell of the same agent are summed; the single Z cell spans ``[z_min, z_max)`` (the field's camera BEV uses
-one Z cell over z -10..10 m), so collapsing Z is the sum itself. Grid convention (interfaces.md): cell
+BEV cell of the same agent are summed; the single Z cell spans ``[z_min, z_max)`` (the encoder's ``z_range``), so
+collapsing Z is the sum itself. Grid convention (interfaces.md): cell
 ``(iy, ix)`` has centre ``(x_min + (ix + 0.5) vx, y_min + (iy + 0.5) vy)``.
 """
 

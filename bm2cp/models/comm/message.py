@@ -1,7 +1,8 @@
 """What one agent transmits to another: the payload the receiver actually uses, and its size.
 
 Sizes: ``num_elements`` counts every transmitted number (values + indices), ``num_value_elements`` only the
-feature values (the paper's ``|F_{i->j}|_0`` of transmitted features), ``num_bytes`` the bytes of values and
+feature values, ``num_nonzero`` the non-zero feature values (the L0 norm ``|F_{i->j}|_0`` of the paper's Comm,
+Sec. 4.1: about half of a post-ReLU BEV message is exact zeros), ``num_bytes`` the bytes of values and
 indices at their dtypes. The relative pose every method shares (to build the communication graph) is carried
 in ``transform`` and counted by none of them: it is a constant 6-number overhead common to all methods.
 """
@@ -13,7 +14,7 @@ from typing import Literal, Sequence
 
 import torch
 
-MessageKind = Literal["bev", "points", "boxes", "depth", "pose"]
+MessageKind = Literal["bev", "points", "boxes", "depth", "pose", "request", "match"]
 
 
 @dataclass
@@ -21,13 +22,15 @@ class Message:
     """One transmission from ``sender`` to ``receiver`` (agent indices within their sample, 0 = ego).
 
     Attributes:
-        kind: ``"bev"``, ``"points"``, ``"boxes"``, ``"depth"`` or ``"pose"``.
+        kind: ``"bev"``, ``"points"``, ``"boxes"``, ``"depth"``, ``"pose"``, ``"request"`` or ``"match"``.
         values: the payload, in the *sender's* frame:
             bev dense (C, ny, nx) or bev sparse (K, C) cell features (with ``indices``);
             points (N, 4) ``x, y, z, intensity``; boxes (K, 8) ``(x, y, z, l, w, h, yaw, score)``;
             depth: (K, ...) values defined by the producer (with ``indices`` when sparse);
             pose: (K, 6) ``(x, y, yaw, var_x, var_y, var_yaw)`` local boxes for pose correction
-            (:mod:`bm2cp.models.robust`).
+            (:mod:`bm2cp.models.robust`);
+            request: (Q,) the requester's query, sent by the ego to a collaborator (When2com's handshake,
+            :mod:`bm2cp.models.comm.when2com`); match: (1,) the collaborator's matching score in reply.
         indices: optional (K,) int64 flat indices of sparse values (bev: ``iy * nx + ix`` on the sender grid).
         shape: the dense shape the sparse values scatter into (bev: ``(C, ny, nx)``); ``()`` when dense.
         transform: optional (4, 4) float32 sender -> receiver LiDAR transform from the shared poses.
@@ -54,6 +57,11 @@ class Message:
     @property
     def num_value_elements(self) -> int:
         return int(self.values.numel())
+
+    @property
+    def num_nonzero(self) -> int:
+        """Non-zero entries of ``values`` (L0 norm; indices are addresses, not features, and are not counted)."""
+        return int(torch.count_nonzero(self.values))
 
     @property
     def num_elements(self) -> int:
@@ -117,6 +125,11 @@ def pack_bev(
 def total_elements(messages: Sequence[Message]) -> int:
     """Total transmitted numbers (values + indices) of some messages."""
     return sum(m.num_elements for m in messages)
+
+
+def total_nonzero(messages: Sequence[Message]) -> int:
+    """Total non-zero transmitted values (L0) of some messages."""
+    return sum(m.num_nonzero for m in messages)
 
 
 def total_bytes(messages: Sequence[Message]) -> int:

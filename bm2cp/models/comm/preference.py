@@ -4,8 +4,10 @@
    (hybrid > LiDAR > camera > normal, :mod:`bm2cp.models.fusion.modal_categories`): 0 for hybrid cells (always
    sent: ``sigmoid > 0``), 0.5 for the others (configurable per category). An agent without any hybrid cell
    (a missing camera or LiDAR, or no overlap) uses ``no_hybrid_threshold`` (0.5) uniformly (paper appendix B.3).
-2. *Importance*: the sigmoid classification confidence of the agent's own BEV (the detection head applied per
-   agent, max over anchors), given by the detector as ``confidence``.
+2. *Importance* ``f_cls(F_i)``: by default the communication's own :class:`ImportanceHead` on the agent's BEV,
+   a calibrated object probability (:mod:`bm2cp.models.comm.importance` says why the detection head's
+   focal-loss scores are not one). Without a head (``importance=None``) it is the detection head's sigmoid
+   confidence, max over anchors, given by the detector as ``confidence`` (the release's choice).
 3. *Binary mask* ``M = importance > T``; a collaborator sends only the masked cells, as an explicit sparse
    ``"bev"`` :class:`Message` (cell indices ``iy * nx + ix`` and their (K, C) features in its own frame, with its
    shared sender -> ego transform). The ego uses its whole map and sends nothing to itself.
@@ -18,6 +20,7 @@ from __future__ import annotations
 
 import torch
 
+from bm2cp.models.comm.importance import ImportanceHead
 from bm2cp.models.comm.message import pack_bev
 from bm2cp.models.parts import AgentFeatures, CellModality, CommOutput, Communication, sample_offsets
 
@@ -26,15 +29,16 @@ class PreferenceCommunication(Communication):
     """Send the cells whose confidence exceeds their modality's preference threshold.
 
     Args:
+        importance: the importance head (its logits are returned in :attr:`CommOutput.importance` for its
+            loss); ``None`` reads the detector's ``confidence`` instead.
         hybrid_threshold, lidar_threshold, camera_threshold, normal_threshold: per-category thresholds.
         no_hybrid_threshold: uniform threshold of an agent with no hybrid cell.
     """
 
-    needs_confidence = True
-
     def __init__(
         self,
         *,
+        importance: ImportanceHead | None = None,
         hybrid_threshold: float = 0.0,
         lidar_threshold: float = 0.5,
         camera_threshold: float = 0.5,
@@ -42,6 +46,8 @@ class PreferenceCommunication(Communication):
         no_hybrid_threshold: float = 0.5,
     ) -> None:
         super().__init__()
+        self.importance = importance
+        self.needs_confidence = importance is None
         by_category = {
             CellModality.NORMAL: normal_threshold,
             CellModality.CAMERA: camera_threshold,
@@ -71,10 +77,14 @@ class PreferenceCommunication(Communication):
         to_ego: torch.Tensor,
         confidence: torch.Tensor | None,
     ) -> CommOutput:
-        if confidence is None:
-            raise ValueError("BM2CP communication needs the per-agent confidence map (needs_confidence=True)")
         bev = features.bev
         a, _, ny, nx = bev.shape
+        logits = None
+        if self.importance is not None:
+            logits = self.importance(bev)
+            confidence = torch.sigmoid(logits)
+        if confidence is None:
+            raise ValueError("BM2CP communication needs the per-agent confidence map (needs_confidence=True)")
         if tuple(confidence.shape) != (a, 1, ny, nx):
             raise ValueError(f"confidence {tuple(confidence.shape)} does not match features {(a, 1, ny, nx)}")
         modality = features.modality
@@ -93,4 +103,4 @@ class PreferenceCommunication(Communication):
                     for j in range(start + 1, start + n)
                 ]
             )
-        return CommOutput(mask=mask.to(bev.dtype), messages=messages)
+        return CommOutput(mask=mask.to(bev.dtype), messages=messages, importance=logits)

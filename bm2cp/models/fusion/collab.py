@@ -1,4 +1,5 @@
-"""Simple collaborative fusions: F-Cooper's max and a concat fusion, plus the agent padding they share.
+"""Simple collaborative fusions: F-Cooper's max and a concat fusion, plus the agent padding they share and
+the wrapping of a fused ego map for a backbone that runs after the fusion (:func:`fused_features`).
 
 All take ``features`` (A_tot, C, ny, nx) already in each sample's ego frame (ego first per sample), ``mask``
 (A_tot, 1, ny, nx) = 1 where a map holds received data, and ``record_len`` (B,); they return (B, C, ny, nx).
@@ -10,7 +11,7 @@ from __future__ import annotations
 import torch
 from torch import nn
 
-from bm2cp.models.parts import CollabFusion
+from bm2cp.models.parts import AgentFeatures, BEVGridSpec, CollabFusion
 
 
 def pad_agents(
@@ -29,8 +30,23 @@ def pad_agents(
     return out, m
 
 
+def fused_features(fused: torch.Tensor, grid: BEVGridSpec) -> AgentFeatures:
+    """(B, C, ny, nx) fused ego maps -> :class:`AgentFeatures` of B valid egos (ego frames) on ``grid``.
+
+    ``occupancy`` is 1 where the fused map holds a non-zero feature: on pillar features (post-ReLU, zero at an
+    empty pillar) that is where the ego or a collaborator saw something.
+    """
+    occupancy = (fused != 0).any(dim=1, keepdim=True).to(fused.dtype)
+    valid = torch.ones(fused.shape[0], dtype=torch.bool, device=fused.device)
+    return AgentFeatures(bev=fused, grid=grid, valid=valid, occupancy=occupancy)
+
+
 class MaxFusion(CollabFusion):
-    """F-Cooper maxout fusion: element-wise max over the agents that hold data at a cell."""
+    """F-Cooper maxout fusion: element-wise max over the agents that hold data at a cell.
+
+    The zoo's ``fcooper`` / ``max`` applies it to pillar features before the backbone (the original's voxel
+    feature fusion) or, as OpenCOOD's re-implementation, to the backbone outputs (``fusion.fcooper_stage``).
+    """
 
     def __init__(self, *, channels: int) -> None:
         super().__init__()

@@ -1,14 +1,22 @@
 """BM2CP modal fusion of LiDAR and camera BEV features per agent (paper Sec. 3.3, Table 3a).
 
 Cells (= voxels: pillars and the single camera Z cell give one Z layer) are categorised by which sensor
-sensed them (:mod:`modal_categories`), from the encoders' occupancies of *valid* agents only.
+sensed them (:mod:`modal_categories`), from the encoders' occupancies of *valid* agents only. The camera's
+occupancy may be any coverage (depth mass or frustum): only ``occupancy > 0`` is used, and a covered cell with
+zero camera features fuses exactly as a LiDAR-only one (the residual below).
 
-- ``biased`` (BM2CP, LiDAR-guided): hybrid ``v~_H = Conv([ReLU(Conv(v_L)) * v_C, v_L])`` (1x1 convolutions: the
+- ``biased`` (BM2CP, LiDAR-guided): hybrid ``v~_H = v_L + W_C (ReLU(Conv(v_L)) * v_C)`` (1x1 convolutions: the
   paper fuses "cells from the same position"); camera-only ``A * v_C`` with the LiDAR-guided
-  :class:`CameraVoxelFilter`; LiDAR-only and normal cells: identity.
-- ``equal`` (the ablation's symmetric fusion, our reading): hybrid ``Conv([v_L, v_C])`` with no LiDAR gating,
+  :class:`CameraVoxelFilter` (soft in training, hard at test); LiDAR-only and normal cells: identity.
+- ``equal`` (the ablation's symmetric fusion, our reading): hybrid ``v~_H = v_L + W_C v_C`` with no LiDAR gating,
   camera-only cells unfiltered, LiDAR-only identity.
 - ``none`` (no modal fusion, our reading of "No"): ``v_L + v_C`` in every cell.
+
+Residual hybrid (our choice): the paper's ``Conv([ReLU(Conv(v_L)) * v_C, v_L])`` (Fig. 3a) is linear in its
+input, ``W_C (g * v_C) + W_L v_L + b``; we fix ``W_L = I`` and ``b = 0`` (a residual in the sense of He et al.
+2016), so with ``v_C = 0`` the hybrid output is exactly ``v_L``. The paper's missing-sensor workflow passes a
+camera-less agent's LiDAR cells by identity; with the replacing form those cells would be out of distribution for
+everything after the fusion, with the residual they are the same features the hybrid cells start from.
 
 Missing sensors need no special path: an agent without camera has no camera / hybrid cells (its LiDAR cells pass
 by identity), one without LiDAR has only camera and normal cells, which pass unfiltered (no LiDAR tokens).
@@ -64,12 +72,12 @@ class BM2CPModalFusion(ModalFusion):
         self.strategy = strategy
         if strategy == "biased":
             self.gate = nn.Conv2d(channels, channels, 1)
-            self.hybrid = nn.Conv2d(2 * channels, channels, 1)
+            self.hybrid = nn.Conv2d(channels, channels, 1, bias=False)  # W_C: no bias, so f(v_L, 0) = 0
             self.filter = CameraVoxelFilter(
                 channels=channels, num_heads=num_heads, token_grid=token_grid, threshold=filter_threshold
             )
         elif strategy == "equal":
-            self.hybrid = nn.Conv2d(2 * channels, channels, 1)
+            self.hybrid = nn.Conv2d(channels, channels, 1, bias=False)
 
     def forward(self, lidar: AgentFeatures | None, camera: CameraFeatures | None) -> AgentFeatures:
         if lidar is None and camera is None:
@@ -80,7 +88,9 @@ class BM2CPModalFusion(ModalFusion):
             camera = _zeros_like_other(lidar, self.out_channels)
         for name, f in (("LiDAR", lidar), ("camera", camera)):
             if f.channels != self.out_channels:
-                raise ValueError(f"{name} features have {f.channels} channels, modal fusion expects {self.out_channels}")
+                raise ValueError(
+                    f"{name} features have {f.channels} channels, modal fusion expects {self.out_channels}"
+                )
         if lidar.bev.shape[-2:] != camera.bev.shape[-2:]:
             raise ValueError(f"LiDAR grid {tuple(lidar.bev.shape[-2:])} != camera grid {tuple(camera.bev.shape[-2:])}")
         occ_l = (lidar.occupancy > 0) & lidar.valid.view(-1, 1, 1, 1)
@@ -104,11 +114,11 @@ class BM2CPModalFusion(ModalFusion):
         cam_only = cat == int(CellModality.CAMERA)
         lidar_only = cat == int(CellModality.LIDAR)
         if self.strategy == "biased":
-            fused_h = self.hybrid(torch.cat([torch.relu(self.gate(v_l)) * v_c, v_l], dim=1))
+            fused_h = v_l + self.hybrid(torch.relu(self.gate(v_l)) * v_c)
             _, mask = self.filter(lidar=v_l, lidar_occupied=occ_l, camera=v_c, camera_only=cam_only)
             fused_c = mask * v_c
         else:
-            fused_h = self.hybrid(torch.cat([v_l, v_c], dim=1))
+            fused_h = v_l + self.hybrid(v_c)
             fused_c = v_c
         h, c, l = (m.to(v_l.dtype) for m in (hybrid, cam_only, lidar_only))
         return h * fused_h + c * fused_c + l * v_l  # normal cells stay 0

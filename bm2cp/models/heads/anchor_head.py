@@ -22,7 +22,8 @@ from bm2cp.geometry.boxes import limit_period
 from bm2cp.geometry.nms import rotated_nms
 from bm2cp.models.heads.anchors import decode_boxes, make_anchors
 from bm2cp.models.heads.losses import sigmoid_focal_loss, sin_difference, smooth_l1
-from bm2cp.models.heads.targets import POSITIVE, assign_targets
+from bm2cp.geometry.iou import standup_rectangles
+from bm2cp.models.heads.targets import POSITIVE, assign_targets_batch
 from bm2cp.models.parts import BEVGridSpec, DetectionHead, Detections, HeadOutput, LossOutput
 
 
@@ -71,10 +72,10 @@ class AnchorHead(DetectionHead):
         self.reg = nn.Conv2d(in_channels, 7 * k, 1)
         self.dir = nn.Conv2d(in_channels, 2 * k, 1) if use_direction else None
         nn.init.constant_(self.cls.bias, -math.log((1 - prior) / prior))
-        self.register_buffer(
-            "anchors", make_anchors(grid, size=anchor_size, z=anchor_z, yaws=anchor_yaws).reshape(-1, 7),
-            persistent=False,
-        )
+        anchors = make_anchors(grid, size=anchor_size, z=anchor_z, yaws=anchor_yaws).reshape(-1, 7)
+        self.register_buffer("anchors", anchors, persistent=False)
+        # Derived from the fixed anchors once, not per loss call (their trigonometry cost as much as the IoU).
+        self.register_buffer("anchor_rects", standup_rectangles(anchors), persistent=False)
         self.pos_iou, self.neg_iou, self.dir_offset = pos_iou, neg_iou, dir_offset
         self.focal_alpha, self.focal_gamma, self.beta = focal_alpha, focal_gamma, smooth_l1_beta
         self.cls_weight, self.reg_weight, self.dir_weight = cls_weight, reg_weight, dir_weight
@@ -84,12 +85,14 @@ class AnchorHead(DetectionHead):
     def forward(self, bev: torch.Tensor, grid: BEVGridSpec) -> HeadOutput:
         if grid.shape != self.grid.shape or tuple(bev.shape[-2:]) != self.grid.shape:
             raise ValueError(f"head built for a {self.grid.shape} grid got maps {tuple(bev.shape)} on {grid.shape}")
-        return HeadOutput(
-            cls_logits=self.cls(bev),
-            box_reg=self.reg(bev),
-            dir_logits=None if self.dir is None else self.dir(bev),
-            grid=grid,
-        )
+        # The branches as one 1x1 conv over concatenated weights: one GEMM reads the map once (2.5x faster forward
+        # + backward at one thread than three convs, which PyTorch then runs on its slow unblocked path); the
+        # parameters stay per branch, so checkpoints and initialisation are those of the three convs.
+        convs = [self.cls, self.reg] + ([] if self.dir is None else [self.dir])
+        out = F.conv2d(bev, torch.cat([c.weight for c in convs]), torch.cat([c.bias for c in convs]))
+        parts = out.split([c.out_channels for c in convs], dim=1)
+        return HeadOutput(cls_logits=parts[0], box_reg=parts[1], dir_logits=parts[2] if len(parts) > 2 else None,
+                          grid=grid)
 
     def _flat(self, out: HeadOutput) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
         """(N, L) cls logits, (N, L, 7) residuals, (N, L, 2) direction logits in anchor order (ny, nx, K)."""
@@ -107,13 +110,9 @@ class AnchorHead(DetectionHead):
         if len(gt_boxes) != n:
             raise ValueError(f"{n} prediction maps but {len(gt_boxes)} GT sets")
         with torch.no_grad():
-            targets = [
-                assign_targets(self.anchors, g.to(self.anchors.device).reshape(-1, 7), pos_iou=self.pos_iou,
-                               neg_iou=self.neg_iou, dir_offset=self.dir_offset)
-                for g in gt_boxes
-            ]
-        labels = torch.stack([t.labels for t in targets])
-        box_t = torch.stack([t.box_targets for t in targets])
+            targets = assign_targets_batch(self.anchors, gt_boxes, anchor_rects=self.anchor_rects,
+                                           pos_iou=self.pos_iou, neg_iou=self.neg_iou, dir_offset=self.dir_offset)
+        labels, box_t = targets.labels, targets.box_targets
         pos = labels == POSITIVE
         norm = pos.sum(dim=1, keepdim=True).clamp(min=1).to(cls.dtype)
         cared = (labels >= 0).to(cls.dtype)
@@ -125,7 +124,7 @@ class AnchorHead(DetectionHead):
         total = self.cls_weight * cls_loss + self.reg_weight * reg_loss
         terms = {"cls": float(cls_loss.detach()), "reg": float(reg_loss.detach())}
         if dirl is not None:
-            dir_t = torch.stack([t.dir_targets for t in targets])
+            dir_t = targets.dir_targets
             ce = F.cross_entropy(dirl.reshape(-1, 2), dir_t.reshape(-1), reduction="none").view_as(dir_t)
             dir_loss = (ce * pos.to(cls.dtype) / norm).sum() / n
             total = total + self.dir_weight * dir_loss

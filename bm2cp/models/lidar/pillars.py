@@ -33,23 +33,25 @@ class PillarFeatureNet(nn.Module):
 
     def forward(self, voxels: Voxels) -> torch.Tensor:
         f = voxels.features
-        v, p, _ = f.shape
+        v, p, nf = f.shape
         if v == 0:
             return f.new_zeros((0, self.out_channels))
-        # Work on the real points only (flattened), never on the (V, P, C) padded tensor.
+        # Work on the real points only (flattened, grouped by pillar), never on the (V, P, C) padded tensor.
         real = torch.arange(p, device=f.device)[None, :] < voxels.num_points[:, None]  # (V, P)
-        vid = torch.nonzero(real)[:, 0]
-        pts = f[real]  # (K, F)
+        flat = torch.nonzero(real.reshape(-1)).reshape(-1)
+        vid = torch.div(flat, p, rounding_mode="floor")
+        pts = f.reshape(v * p, nf).index_select(0, flat)  # (K, F)
         n = voxels.num_points.to(f.dtype)
         mean = pts.new_zeros((v, 3)).index_add_(0, vid, pts[:, :3]) / n[:, None]
         lo = torch.tensor(self.grid.pc_range[:3], device=f.device, dtype=f.dtype)
         vs = torch.tensor(self.grid.voxel_size, device=f.device, dtype=f.dtype)
         centre = lo + (voxels.coords[:, [3, 2, 1]].to(f.dtype) + 0.5) * vs  # (ix, iy, iz) -> metres
-        aug = torch.cat([pts[:, :4], pts[:, :3] - mean[vid], pts[:, :3] - centre[vid]], dim=-1)
+        xyz = pts[:, :3]
+        aug = torch.cat([pts[:, :4], xyz - mean.index_select(0, vid), xyz - centre.index_select(0, vid)], dim=-1)
         x = torch.relu(self.norm(self.linear(aug)))  # (K, C): BN over real points only
-        # ReLU output is >= 0 and every pillar has a real point, so a zero start never wins the max.
-        index = vid[:, None].expand(-1, self.out_channels)
-        return x.new_zeros((v, self.out_channels)).scatter_reduce(0, index, x, reduce="amax", include_self=True)
+        # Max over each pillar's run of points (every pillar has one). A segment max: its backward costs a
+        # fraction of scatter_reduce's (measured), and both split the gradient evenly between tied points.
+        return torch.segment_reduce(x, "max", lengths=voxels.num_points, axis=0, unsafe=True)
 
 
 class PillarEncoder(LidarEncoder):

@@ -1,0 +1,48 @@
+"""Occupied-cell communication: each collaborator sends the cells its sensor saw, as a sparse bev message.
+
+F-Cooper's voxel feature fusion (Chen et al., SEC 2019, VFF) exchanges the features of non-empty voxels; on
+a pillar grid these are the non-empty pillars (``AgentFeatures.occupancy > 0``). An empty pillar's feature is
+zero, so the receiver's scattered map equals the sender's dense one and only the volume differs from
+:class:`~bm2cp.models.comm.dense.DenseCommunication`. The ego sends nothing and fuses all its own cells; an
+agent without valid features sends nothing. Counted by the same :class:`~bm2cp.models.comm.message.Message`
+sizes as every BEV message (values, indices, bytes, non-zero values).
+"""
+
+from __future__ import annotations
+
+import torch
+
+from bm2cp.models.comm.message import Message, pack_bev
+from bm2cp.models.parts import AgentFeatures, CommOutput, Communication, sample_offsets
+
+
+class OccupiedCommunication(Communication):
+    """Send the occupied cells; ``mask`` is 1 on every ego cell and on each valid collaborator's occupied cells."""
+
+    needs_confidence = False
+
+    def forward(
+        self,
+        features: AgentFeatures,
+        *,
+        record_len: torch.Tensor,
+        to_ego: torch.Tensor,
+        confidence: torch.Tensor | None = None,
+    ) -> CommOutput:
+        bev = features.bev
+        valid = features.valid.to(bev.device)
+        mask = (features.occupancy > 0).to(bev.dtype) * valid.to(bev.dtype).view(-1, 1, 1, 1)
+        offsets = sample_offsets(record_len)
+        mask[offsets] = 1.0
+        flags = valid.tolist()
+        messages: list[list[Message]] = []
+        for start, n in zip(offsets, record_len.tolist()):
+            messages.append(
+                [
+                    pack_bev(sender=j, receiver=0, features=bev[start + j], mask=mask[start + j],
+                             transform=to_ego[start + j].float())
+                    for j in range(1, int(n))
+                    if flags[start + j]
+                ]
+            )
+        return CommOutput(mask=mask, messages=messages)
