@@ -163,6 +163,58 @@ class DistillConfig:
             raise ConfigError(f"distill.weight: {self.weight} must be a finite number >= 0")
 
 
+@dataclass(kw_only=True)
+class When2comConfig:
+    """When2com's handshake (:mod:`bm2cp.models.comm.when2com`; OpenCOOD ``dair_when2com.yaml``, original
+    ``mrms_when2com.yml``): conv3x3-BN-ReLU ``encoder_channels`` / ``encoder_strides`` on each agent's own map,
+    key / query MLPs of ``mlp_hidden`` widths to ``key_size`` / ``query_size``, test-time link pruning of
+    weights <= ``prune_threshold`` (the original's 0.2)."""
+
+    query_size: int = 32
+    key_size: int = 256
+    mlp_hidden: list[int] = field(default_factory=lambda: [256, 128])
+    encoder_channels: list[int] = field(default_factory=lambda: [512, 256, 256, 256, 256])
+    encoder_strides: list[int] = field(default_factory=lambda: [1, 1, 2, 1, 2])
+    prune_threshold: float = 0.2
+
+    def __post_init__(self) -> None:
+        if len(self.encoder_channels) != len(self.encoder_strides):
+            raise ConfigError(f"fusion.when2com: encoder_channels {self.encoder_channels} and encoder_strides "
+                              f"{self.encoder_strides} need equal lengths")
+        if min([self.query_size, self.key_size, *self.mlp_hidden, *self.encoder_channels, *self.encoder_strides]) < 1:
+            raise ConfigError(f"fusion.when2com: sizes and strides must be positive: {self}")
+        if not 0.0 <= self.prune_threshold < 1.0:
+            raise ConfigError(f"fusion.when2com.prune_threshold: {self.prune_threshold} must be in [0, 1)")
+
+
+@dataclass(kw_only=True)
+class V2XViTConfig:
+    """V2X-ViT (:mod:`bm2cp.models.fusion.v2xvit`; OpenCOOD ``point_pillar_v2xvit.yaml``): ``depth`` layers;
+    HMSA ``heads`` x ``dim_head``; MSwin branches ``windows`` with ``window_heads`` x ``window_dim_heads``;
+    ``ffn_ratio`` FFN width / channels (256 / 256); ``dropout``; ``dpe_ratio`` sinusoid steps per frame of
+    delay (OpenCOOD ``RTE_ratio``)."""
+
+    depth: int = 3
+    heads: int = 8
+    dim_head: int = 32
+    windows: list[int] = field(default_factory=lambda: [4, 8, 16])
+    window_heads: list[int] = field(default_factory=lambda: [16, 8, 4])
+    window_dim_heads: list[int] = field(default_factory=lambda: [16, 32, 64])
+    ffn_ratio: float = 1.0
+    dropout: float = 0.3
+    dpe_ratio: float = 2.0
+
+    def __post_init__(self) -> None:
+        if not len(self.windows) == len(self.window_heads) == len(self.window_dim_heads) >= 1:
+            raise ConfigError(f"fusion.v2xvit: windows, window_heads and window_dim_heads need equal, non-zero "
+                              f"lengths: {self.windows}, {self.window_heads}, {self.window_dim_heads}")
+        sizes = [self.depth, self.heads, self.dim_head, *self.windows, *self.window_heads, *self.window_dim_heads]
+        if min(sizes) < 1 or self.ffn_ratio <= 0 or self.dpe_ratio < 0:
+            raise ConfigError(f"fusion.v2xvit: sizes must be positive: {self}")
+        if not 0.0 <= self.dropout < 1.0:
+            raise ConfigError(f"fusion.v2xvit.dropout: {self.dropout} must be in [0, 1)")
+
+
 FCooperStage = Literal["pillars", "backbone"]
 
 
@@ -178,6 +230,8 @@ class FusionConfig:
     fcooper_stage: FCooperStage = "pillars"
     v2vnet: V2VNetConfig = field(default_factory=V2VNetConfig)
     cobevt: CoBEVTConfig = field(default_factory=CoBEVTConfig)
+    when2com: When2comConfig = field(default_factory=When2comConfig)
+    v2xvit: V2XViTConfig = field(default_factory=V2XViTConfig)
     disconet: DiscoNetConfig = field(default_factory=DiscoNetConfig)
 
 

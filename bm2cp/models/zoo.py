@@ -7,7 +7,7 @@ plus overrides of :class:`~bm2cp.models.config.DetectorConfig`). Builders in oth
 imported on the first lookup.
 
 Methods here: ``no_fusion``, ``late``, ``early``, ``fcooper`` (alias ``max``), ``concat``, ``attention``,
-``where2comm``, ``v2vnet``, ``cobevt``, ``disconet``.
+``where2comm``, ``v2vnet``, ``cobevt``, ``disconet``, ``when2com``, ``v2xvit``.
 """
 
 from __future__ import annotations
@@ -24,6 +24,7 @@ from bm2cp.models.backbones.identity import IdentityBackbone
 from bm2cp.models.backbones.resnet_bev import ResNetBEVBackbone
 from bm2cp.models.comm.dense import DenseCommunication
 from bm2cp.models.comm.occupied import OccupiedCommunication
+from bm2cp.models.comm.when2com import When2comCommunication
 from bm2cp.models.comm.where2comm import Where2commCommunication
 from bm2cp.models.config import DetectorConfig, detector_config
 from bm2cp.models.detector import CollaborativeDetector, ShareLevel
@@ -33,6 +34,8 @@ from bm2cp.models.distill import DistillationLoss
 from bm2cp.models.fusion.collab import ConcatFusion, MaxFusion
 from bm2cp.models.fusion.disconet import DiscoFusion
 from bm2cp.models.fusion.v2vnet import V2VNetFusion
+from bm2cp.models.fusion.v2xvit import V2XViTFusion
+from bm2cp.models.fusion.when2com import When2comFusion
 from bm2cp.models.heads.anchor_head import AnchorHead
 from bm2cp.models.lidar.pillars import PillarEncoder
 from bm2cp.models.parts import BEVGridSpec, CollabFusion, Communication
@@ -224,6 +227,38 @@ def cobevt(params: dict[str, Any]) -> CollaborativeDetector:
         f = cfg.fusion.cobevt
         return CoBEVTFusion(channels=c, depth=f.depth, window=f.window, dim_head=f.dim_head,
                             ffn_ratio=f.ffn_ratio, dropout=f.dropout, max_agents=f.max_agents)
+
+    return pointpillars(params, share="features", communication=lambda cfg: DenseCommunication(), fusion=fusion)
+
+
+@register("when2com")
+def when2com(params: dict[str, Any]) -> CollaborativeDetector:
+    """When2com: request / match / select handshake with learned keys and queries, pruned links at test,
+    the ego's map the attention-weighted sum of the agents' maps (``fusion.when2com``)."""
+    def communication(cfg: DetectorConfig) -> When2comCommunication:
+        # The key / query MLPs flatten the backbone's output map: its channels and grid fix their sizes.
+        network = bev_backbone(cfg, in_channels=cfg.pillars.channels)
+        w = cfg.fusion.when2com
+        return When2comCommunication(
+            channels=network.out_channels, map_shape=cfg.grid.spec().downsample(network.stride).shape,
+            query_size=w.query_size, key_size=w.key_size, mlp_hidden=w.mlp_hidden,
+            encoder_channels=w.encoder_channels, encoder_strides=w.encoder_strides,
+            prune_threshold=w.prune_threshold, bn_momentum=cfg.bn_momentum,
+        )
+
+    return pointpillars(params, share="features", communication=communication,
+                        fusion=lambda cfg, c: When2comFusion(channels=c))
+
+
+@register("v2xvit")
+def v2xvit(params: dict[str, Any]) -> CollaborativeDetector:
+    """V2X-ViT: dense BEV features, delay-aware positional encoding, heterogeneous multi-agent attention and
+    multi-scale window attention (``fusion.v2xvit``)."""
+    def fusion(cfg: DetectorConfig, c: int) -> V2XViTFusion:
+        f = cfg.fusion.v2xvit
+        return V2XViTFusion(channels=c, depth=f.depth, heads=f.heads, dim_head=f.dim_head, windows=f.windows,
+                            window_heads=f.window_heads, window_dim_heads=f.window_dim_heads,
+                            ffn_ratio=f.ffn_ratio, dropout=f.dropout, dpe_ratio=f.dpe_ratio)
 
     return pointpillars(params, share="features", communication=lambda cfg: DenseCommunication(), fusion=fusion)
 

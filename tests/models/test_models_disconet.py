@@ -121,8 +121,8 @@ def test_model_forward_backward(agents):
 
 def test_teacher_is_frozen_while_the_student_trains():
     rng = np.random.default_rng(0)
-    batch = make_batch([make_sample(rng, num_agents=3, num_boxes=3)])
-    model, teacher = _student()
+    batch = make_batch([make_sample(rng, num_agents=3, num_boxes=3, extent=(15.0, 6.5))])
+    model, teacher = _student(SMALL)
     before = {k: v.clone() for k, v in teacher.state_dict().items()}  # BN running statistics included
     opt = torch.optim.Adam(model.parameters(), lr=1e-2)
     in_optimizer = {id(p) for group in opt.param_groups for p in group["params"]}
@@ -138,9 +138,11 @@ def test_teacher_is_frozen_while_the_student_trains():
     assert all(torch.equal(before[k], v) for k, v in teacher.state_dict().items())
     assert all(p.grad is None for p in teacher.parameters())
     # The student's checkpoint holds the student only: the same keys as a student without a teacher.
-    assert model.state_dict().keys() == build_model("disconet", {"scale": "lite", **TINY, **NO_TEACHER}).state_dict().keys()
+    alone = build_model("disconet", {"scale": "lite", **SMALL, **NO_TEACHER})
+    assert model.state_dict().keys() == alone.state_dict().keys()
 
 
+@pytest.mark.filterwarnings("ignore:reduction. 'mean' divides")  # the field's reduction, on purpose
 def test_kl_term():
     g = torch.Generator().manual_seed(0)
     s = torch.randn(2, 5, 3, 4, generator=g, dtype=torch.float64)
@@ -225,17 +227,17 @@ def test_overfits_synthetic_frames():
     torch.manual_seed(0)
     rng = np.random.default_rng(1)
     batch = make_batch([make_sample(rng, num_agents=2, num_boxes=3, extent=(15.0, 6.5)) for _ in range(3)])
-    model, teacher = _student(SMALL)
+    model, _ = _student(SMALL)
     assert _ap(model, batch) == 0.0
     opt = torch.optim.Adam(model.parameters(), lr=5e-3)
     first = None
-    for _ in range(60):
+    for _ in range(70):
         loss = model.loss(model(batch), batch)
-        first = first if first is not None else loss.total.item()
+        first = first if first is not None else loss.terms
         opt.zero_grad()
         loss.total.backward()
         opt.step()
-    assert loss.total.item() < 0.1 * first
+    assert loss.terms["total"] < 0.1 * first["total"] and loss.terms["distill"] < 0.2 * first["distill"]
     assert _ap(model, batch) > 0.75
 
 

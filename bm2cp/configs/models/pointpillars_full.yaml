@@ -41,6 +41,23 @@ distill:               # disconet's early-fusion teacher (DistillConfig; weight:
 fusion:
   attention_heads: 8
   fcooper_stage: pillars   # fcooper/max: max over pillar features before the backbone (F-Cooper VFF); backbone = OpenCOOD's
+  when2com:            # When2com handshake (original mrms_when2com.yml; OpenCOOD-style dair_when2com.yaml)
+    query_size: 32
+    key_size: 256
+    mlp_hidden: [256, 128]
+    encoder_channels: [512, 256, 256, 256, 256]
+    encoder_strides: [1, 1, 2, 1, 2]   # 256 x 24 x 88 inputs per MLP on OPV2V (138 M weights each; the field's)
+    prune_threshold: 0.2        # test-time link pruning (the original's activated_select)
+  v2xvit:              # V2X-ViT (OpenCOOD point_pillar_v2xvit.yaml)
+    depth: 3
+    heads: 8
+    dim_head: 32
+    windows: [4, 8, 16]
+    window_heads: [16, 8, 4]
+    window_dim_heads: [16, 32, 64]
+    ffn_ratio: 1.0
+    dropout: 0.3
+    dpe_ratio: 2.0              # sinusoid steps per frame of delay (OpenCOOD RTE_ratio)
   disconet:            # DiscoNet edge network 2C -> hidden -> 1 (1x1 convs)
     hidden: [128, 32, 8]   # the field's ([BM] PixelWeightLayer)
   v2vnet:              # V2VNet GNN (OpenCOOD point_pillar_v2vnet.yaml)

@@ -41,6 +41,23 @@ distill:               # disconet's early-fusion teacher (DistillConfig; weight:
 fusion:
   attention_heads: 4
   fcooper_stage: pillars   # fcooper/max: max over pillar features before the backbone (F-Cooper VFF); backbone = OpenCOOD's
+  when2com:            # When2com handshake (original mrms_when2com.yml; OpenCOOD-style dair_when2com.yaml)
+    query_size: 32
+    key_size: 128               # the field's 256 at 256 channels, narrowed with the lite map
+    mlp_hidden: [128, 64]       # the field's [256, 128]
+    encoder_channels: [64, 32, 32, 16, 16]   # the field's [512, 256, 256, 256, 256] ...
+    encoder_strides: [1, 1, 2, 2, 2]         # ... at strides [1, 1, 2, 1, 2]: 16 x 8 x 16 = 2048 inputs per MLP
+    prune_threshold: 0.2        # test-time link pruning (the original's activated_select)
+  v2xvit:              # V2X-ViT (OpenCOOD point_pillar_v2xvit.yaml), 96 channels
+    depth: 3
+    heads: 3                    # HMSA 3 x 32 (the field's 8 x 32 at 256 channels)
+    dim_head: 32
+    windows: [4, 8, 16]         # 0.8 m cells as the full scale; 64 x 128 is divisible by 16
+    window_heads: [6, 3, 2]     # heads x size = 96 per branch (the field's 16 x 16, 8 x 32, 4 x 64 = 256)
+    window_dim_heads: [16, 32, 48]
+    ffn_ratio: 1.0
+    dropout: 0.3
+    dpe_ratio: 2.0              # sinusoid steps per frame of delay (OpenCOOD RTE_ratio)
   disconet:            # DiscoNet edge network 2C -> hidden -> 1 (1x1 convs)
     hidden: [48, 12, 3]   # the field's 128, 32, 8 x 96 / 256 channels
   v2vnet:              # V2VNet GNN (OpenCOOD point_pillar_v2vnet.yaml)
