@@ -5,7 +5,10 @@ benchmarks time against and the equivalence tests check against (same voxels, sa
 - ``voxelize``: one argsort of int64 keys over the compacted in-range points, advanced indexing;
 - ``PillarFeatureNet.forward``: boolean-mask point gather and a ``scatter_reduce`` max over pillars;
 - ``AnchorHead.forward``: three 1x1 convs; ``AnchorHead.loss``: per-sample target assignment whose standup
-  rectangles of the anchors are recomputed on every call.
+  rectangles of the anchors are recomputed on every call;
+- ``CellAttention`` / ``AttentionFusion.forward``: 1x1 convs on padded (B, A, C, H, W) maps, every cell attended;
+- ``receive_bev``: each message densified to (C, ny, nx) and warped by ``grid_sample``;
+- ``ImageEncoder.forward``: the encoder on contiguous (NCHW) images.
 """
 
 from __future__ import annotations
@@ -18,7 +21,12 @@ from typing import Iterator, Literal, Sequence
 import torch
 import torch.nn.functional as F
 
+import bm2cp.models.detector as detector
 import bm2cp.models.lidar.pillars as pillars
+from bm2cp.models.camera.image_encoder import ImageEncoder, ImageFeatures
+from bm2cp.models.fusion.attention import AttentionFusion, CellAttention, channel_norm
+from bm2cp.models.fusion.collab import pad_agents
+from bm2cp.models.fusion.warp import warp_bev
 from bm2cp.data.voxelize import Voxels
 from bm2cp.geometry.boxes import limit_period
 from bm2cp.geometry.iou import aligned_bev_iou
@@ -26,7 +34,7 @@ from bm2cp.models.heads.anchor_head import AnchorHead
 from bm2cp.models.heads.anchors import encode_boxes
 from bm2cp.models.heads.losses import sigmoid_focal_loss, sin_difference, smooth_l1
 from bm2cp.models.heads.targets import IGNORE, NEGATIVE, POSITIVE
-from bm2cp.models.parts import BEVGridSpec, HeadOutput, LossOutput
+from bm2cp.models.parts import AgentFeatures, BEVGridSpec, CommOutput, HeadOutput, LossOutput, sample_offsets
 
 
 @dataclass
@@ -237,14 +245,88 @@ def _assign_targets(
     return _Targets(labels, box_targets, dir_targets, matched)
 
 
+def attention_scores(self, x: torch.Tensor, mask: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    b, a, c, h, w = x.shape
+    d = c // self.heads
+    normed = channel_norm(x.reshape(b * a, c, h, w))
+    q = self.q(normed.view(b, a, c, h, w)[:, 0]).view(b, 1, self.heads, d, h, w)
+    k = self.k(normed).view(b, a, self.heads, d, h, w)
+    logits = (q * k).sum(dim=3) / math.sqrt(d)  # (B, A, heads, H, W)
+    logits = logits.masked_fill(mask <= 0, float("-inf"))
+    return logits, torch.softmax(logits, dim=1)
+
+
+def attention_forward(self, x: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+    b, a, c, h, w = x.shape
+    _, weights = self.scores(x, mask)
+    v = self.v(x.reshape(b * a, c, h, w)).view(b, a, self.heads, c // self.heads, h, w)
+    fused = (weights.unsqueeze(3) * v).sum(dim=1).reshape(b, c, h, w)
+    return x[:, 0] + self.out(fused)
+
+
+def attention_fusion_forward(self, features: torch.Tensor, mask: torch.Tensor, record_len: torch.Tensor) -> torch.Tensor:
+    x, m = pad_agents(features, mask, record_len)
+    m = m.clone()
+    m[:, 0] = 1.0  # the ego always attends to itself, so the softmax is never empty
+    return self.attention(x, m)
+
+
+def receive_bev(
+    features: AgentFeatures, comm: CommOutput, record_len: torch.Tensor
+) -> tuple[torch.Tensor, torch.Tensor]:
+    bev = features.bev
+    a, c, ny, nx = bev.shape
+    offsets = sample_offsets(record_len)
+    rows, dense, sent, transforms = [], [], [], []
+    for start, msgs in zip(offsets, comm.messages):
+        for m in msgs:
+            if m.kind != "bev":
+                continue
+            rows.append(start + m.sender)
+            dense.append(m.to_dense())
+            sent.append(m.sent_mask())
+            transforms.append(m.transform)
+    ego_idx = torch.tensor(offsets, dtype=torch.long, device=bev.device)
+    maps = bev.new_zeros((a, c, ny, nx)).index_copy(0, ego_idx, bev.index_select(0, ego_idx))
+    mask = bev.new_zeros((a, 1, ny, nx))
+    mask[ego_idx] = 1.0
+    if rows:
+        idx = torch.tensor(rows, dtype=torch.long, device=bev.device)
+        t = torch.stack(transforms)
+        warped = warp_bev(torch.stack(dense), t, features.grid)
+        wmask = warp_bev(torch.stack(sent), t, features.grid, mode="nearest")
+        maps = maps.index_copy(0, idx, warped)
+        mask = mask.index_copy(0, idx, wmask)
+    return maps, mask
+
+
+def image_encoder_forward(self, images: torch.Tensor) -> ImageFeatures:
+    x = self.trunk(images)
+    return ImageFeatures(depth_logits=self.depth_head(x), features=self.image_head(x))
+
+
+#: (owner, attribute, reference) of every patched implementation.
+_PATCHES = (
+    (pillars, "voxelize", voxelize),
+    (pillars.PillarFeatureNet, "forward", pfn_forward),
+    (AnchorHead, "forward", head_forward),
+    (AnchorHead, "loss", head_loss),
+    (CellAttention, "scores", attention_scores),
+    (CellAttention, "forward", attention_forward),
+    (AttentionFusion, "forward", attention_fusion_forward),
+    (detector, "receive_bev", receive_bev),
+    (ImageEncoder, "forward", image_encoder_forward),
+)
+
+
 @contextlib.contextmanager
 def reference_code() -> Iterator[None]:
     """Run the reference implementations inside the block (patched into the classes, restored after)."""
-    saved = (pillars.voxelize, pillars.PillarFeatureNet.forward, AnchorHead.forward, AnchorHead.loss)
-    pillars.voxelize = voxelize
-    pillars.PillarFeatureNet.forward = pfn_forward
-    AnchorHead.forward, AnchorHead.loss = head_forward, head_loss
+    saved = [(owner, name, getattr(owner, name)) for owner, name, _ in _PATCHES]
+    for owner, name, ref in _PATCHES:
+        setattr(owner, name, ref)
     try:
         yield
     finally:
-        pillars.voxelize, pillars.PillarFeatureNet.forward, AnchorHead.forward, AnchorHead.loss = saved
+        for owner, name, value in saved:
+            setattr(owner, name, value)

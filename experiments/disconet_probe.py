@@ -70,7 +70,8 @@ def weight_stats(model, batch) -> dict[str, float]:
     dev = ((weights - uniform).abs() * present).sum(1)[:, 0][shared] / n[:, 0, 0][shared]
     exactly_uniform = ((weights - uniform).abs() * present).amax(1)[:, 0][shared] < 1e-6
     model.train()
-    return {"cells": int(shared.sum()), "ego_mean": float(ego.mean()), "ego_uniform": float(uniform[:, 0, 0][shared].mean()),
+    return {"cells": int(shared.sum()), "ego_mean": float(ego.mean()),
+            "ego_uniform": float(uniform[:, 0, 0][shared].mean()),
             "ego_p10": float(ego.quantile(0.1)), "ego_p90": float(ego.quantile(0.9)), "mean_abs_dev": float(dev.mean()),
             "uniform_share": float(exactly_uniform.float().mean())}
 

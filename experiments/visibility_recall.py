@@ -52,7 +52,7 @@ def _main(argv: list[str] | None) -> int:
         p.error(f"the predictions files come from different splits: {sorted(splits)}")
     split = splits.pop()
     cfg = load_experiment(args.run / "config.yaml", overrides)
-    dataset = build_dataset(cfg, split, training=False, modalities="lidar")
+    dataset = build_dataset(cfg, split, training=False, modalities="both")  # cameras: the camera-seen split
     position = {frame_id(split, s, t): k for k, (s, t) in enumerate(dataset.frames)}
 
     wanted = sorted({f.frame_id for s in sets for f in s.frames})

@@ -68,6 +68,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="sensor availability, e.g. ego=camera,nearby=lidar (see bm2cp.data.sensors)")
     parser.add_argument("--max-agents", type=_positive_int, default=None, metavar="N",
                         help="at most N agents per sample, ego included")
+    parser.add_argument("--max-cameras", type=_positive_int, default=None, metavar="N",
+                        help="only each agent's first N cameras (dataset order)")
     parser.add_argument("--per-frame-order", action="store_true",
                         help="rank detections in per-frame order as the older code did (default: global)")
     parser.add_argument("--save-predictions", type=Path, default=None, metavar="FILE",
@@ -90,6 +92,8 @@ def _tagged_name(split: str, args: argparse.Namespace) -> str:
         tags.append("sensors-" + args.sensors.replace("=", "-").replace(",", "_").replace(":", ""))
     if args.max_agents is not None:
         tags.append(f"agents-{args.max_agents}")
+    if args.max_cameras is not None:
+        tags.append(f"cameras-{args.max_cameras}")
     if args.per_frame_order:
         tags.append("per-frame")
     return "_".join(tags)
@@ -110,6 +114,7 @@ def run(args: argparse.Namespace) -> int:
     request = EvalRequest(path=args.path, overrides=list(args.overrides), split=args.split, fusion=args.fusion,
                           pose_correction=args.pose_correction, pose_boxes=args.pose_boxes,
                           noise_std=args.noise_std, sensors=args.sensors, max_agents=args.max_agents,
+                          max_cameras=args.max_cameras,
                           global_sort=not args.per_frame_order, batch_size=args.batch_size, device=args.device,
                           viz=args.viz, save_predictions=args.save_predictions, out=args.out,
                           name=lambda split: _tagged_name(split, args))

@@ -31,6 +31,7 @@ Choices (the field's conventions, OpenCOOD family, where the paper is silent):
 
 from __future__ import annotations
 
+import dataclasses
 import zlib
 from dataclasses import dataclass
 
@@ -64,6 +65,8 @@ class CooperativeConfig:
         noise_seed: seed of the noise streams.
         time_delay: delay, in frames, of the collaborators' data.
         sensors: sensor availability setting (see :mod:`bm2cp.data.sensors`), ``""`` = every sensor kept.
+        max_cameras: keep only each agent's first N cameras in dataset order (OPV2V: front, right, left,
+            back), as in the paper's number-of-cameras study; ``None`` keeps all.
     """
 
     comm_range: float = 70.0
@@ -76,6 +79,7 @@ class CooperativeConfig:
     noise_seed: int = 0
     time_delay: int = 0
     sensors: str = ""
+    max_cameras: int | None = None
 
     def __post_init__(self) -> None:
         if not self.comm_range > 0:
@@ -91,6 +95,8 @@ class CooperativeConfig:
         if self.time_delay < 0:
             raise ConfigError(f"time_delay: {self.time_delay} must be >= 0 frames")
         SensorSetting.parse(self.sensors)  # a bad string fails at config time, naming the item
+        if self.max_cameras is not None and self.max_cameras < 1:
+            raise ConfigError(f"max_cameras: {self.max_cameras} must be at least 1 (or null for every camera)")
 
     @property
     def sensor_setting(self) -> SensorSetting:
@@ -184,6 +190,14 @@ class CooperativeSampleBuilder:
         inside = np.asarray(boxes_in_range(all_boxes, np.asarray(keep, dtype=np.float64), mode="all_corners"), bool)
         return all_boxes[inside], all_ids[inside]
 
+    def _keep_sensors(self, agent: AgentFrame, *, is_ego: bool) -> AgentFrame:
+        """The sensor setting, then at most ``max_cameras`` cameras."""
+        agent = self.sensors.apply(agent, is_ego=is_ego)
+        n = self.config.max_cameras
+        if n is None or agent.cameras is None or len(agent.cameras) <= n:
+            return agent
+        return dataclasses.replace(agent, cameras=list(agent.cameras[:n]))
+
     # -- the sample ------------------------------------------------------------------------------------------
     def build(self, frame: ScenarioFrame, *, ego_id: int | None = None, delayed_frame: ScenarioFrame | None = None,
               applied_delay: int | None = None, epoch: int = 0,
@@ -217,12 +231,12 @@ class CooperativeSampleBuilder:
         gt_boxes, gt_ids = self.merge_gt(frame, ego_id, selected, gt_range=gt_range)
 
         ego = frame.agents[ego_id]
-        agents: list[AgentFrame] = [self.sensors.apply(ego, is_ego=True)]
+        agents: list[AgentFrame] = [self._keep_sensors(ego, is_ego=True)]
         for aid in selected:
             data = source.agents.get(aid)
             if data is None:
                 continue
-            data = self.sensors.apply(data, is_ego=False)
+            data = self._keep_sensors(data, is_ego=False)
             if has_any_sensor(data):
                 agents.append(data)
 

@@ -40,6 +40,7 @@ class EvalRequest:
     noise_std: float | None = None
     sensors: str | None = None
     max_agents: int | None = None
+    max_cameras: int | None = None
     global_sort: bool = True
     batch_size: int | None = None
     device: str | None = None
@@ -70,6 +71,8 @@ def evaluation_config(req: EvalRequest, metadata: dict[str, str], source: str) -
         changes["sensors"] = req.sensors
     if req.max_agents is not None:
         changes["max_agents"] = int(req.max_agents)
+    if req.max_cameras is not None:
+        changes["max_cameras"] = int(req.max_cameras)
     if changes:
         cfg.data.cooperative = dataclasses.replace(coop, **changes)  # re-validates (ConfigError on bad input)
     cfg.eval = dataclasses.replace(cfg.eval, global_sort=req.global_sort)
@@ -133,7 +136,7 @@ def evaluate_checkpoint(
         "checkpoint_step": int(metadata.get("step", 0)),
         "dataset": str(cfg.data.dataset_root.resolve()), "split": split, "collaboration": strategy,
         "noise_xy_std": coop.noise_xy_std, "noise_yaw_std_deg": coop.noise_yaw_std, "sensors": str(coop.sensor_setting),
-        "max_agents": coop.max_agents, "comm_range": coop.comm_range, "pose_correction": bool(req.pose_correction),
+        "max_agents": coop.max_agents, "max_cameras": coop.max_cameras, "comm_range": coop.comm_range, "pose_correction": bool(req.pose_correction),
     }
     if req.pose_correction:
         setting["pose_boxes"] = req.pose_boxes

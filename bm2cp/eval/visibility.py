@@ -7,6 +7,11 @@ the ego and a collaborator are further split by the relative yaw of the two agen
 collaborators that see the box). A warp rotates where features lie but not what the channels mean, which
 were learned in the sender's frame; a parameter-free fusion such as element-wise max may not reconcile
 channels from views about 90 degrees apart, and this split shows whether that costs detections.
+
+Two more splits, not exclusive with the groups: boxes an ego camera sees (:func:`seen_by_camera`, needs the
+sample's camera views; with a depth image, occluded boxes do not count) while the ego LiDAR has fewer than
+``min_points`` points on them (where only the camera, or a collaborator, can find the box), and the BEV
+distance of the box centre from the ego (:data:`DISTANCE_BINS`).
 """
 
 from __future__ import annotations
@@ -16,12 +21,17 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
+from bm2cp.data.camera_visibility import seen_by_camera
 from bm2cp.data.sample import CooperativeSample
 from bm2cp.geometry.boxes import points_in_boxes
 from bm2cp.geometry.iou import bev_iou
 
 GROUPS = ("ego only", "ego and others", "others only", "nobody")
 YAW_BINS = ((0.0, 30.0), (30.0, 150.0), (150.0, 180.0))
+#: BEV distance bins (m) of the box centre from the ego LiDAR; the last is open.
+DISTANCE_BINS = ((0.0, 20.0), (20.0, 35.0), (35.0, float("inf")))
+EXTRA = ("ego camera, few ego points",) + tuple(
+    f"{int(lo)}-{int(hi)} m" if hi != float("inf") else f">= {int(lo)} m" for lo, hi in DISTANCE_BINS)
 
 
 @dataclass(frozen=True)
@@ -33,11 +43,21 @@ class BoxVisibility:
         other_points: (M,) int, collaborators' points inside the box (summed over collaborators).
         relative_yaw_deg: (M,) float in [0, 180], the largest ego-collaborator yaw difference among the
             collaborators that see the box; 0 where none does.
+        camera_seen: (M,) bool, an ego camera sees the box (False without ego cameras).
+        distance: (M,) float, BEV distance (m) of the box centre from the ego LiDAR.
     """
 
     ego_points: np.ndarray
     other_points: np.ndarray
     relative_yaw_deg: np.ndarray
+    camera_seen: np.ndarray
+    distance: np.ndarray
+
+    def extra(self, min_points: int = 5) -> np.ndarray:
+        """(len(EXTRA), M) bool membership of the :data:`EXTRA` splits."""
+        rows = [self.camera_seen & (self.ego_points < min_points)]
+        rows += [(self.distance >= lo) & (self.distance < hi) for lo, hi in DISTANCE_BINS]
+        return np.stack(rows) if len(self.distance) else np.zeros((len(EXTRA), 0), dtype=bool)
 
     def groups(self, min_points: int = 5) -> np.ndarray:
         """(M,) int index into :data:`GROUPS`."""
@@ -66,7 +86,11 @@ def box_visibility(sample: CooperativeSample, *, min_points: int = 5) -> BoxVisi
         others += count
         dyaw = abs(float(np.degrees(np.arctan2(t[1, 0], t[0, 0]))))
         yaw = np.where(count >= min_points, np.maximum(yaw, dyaw), yaw)
-    return BoxVisibility(ego_points=ego, other_points=others, relative_yaw_deg=yaw)
+    seen = np.zeros(m, dtype=bool)
+    for cam in (sample.agents[0].cameras or []) if m else []:
+        seen |= seen_by_camera(cam, gt)
+    return BoxVisibility(ego_points=ego, other_points=others, relative_yaw_deg=yaw, camera_seen=seen,
+                         distance=np.hypot(gt[:, 0], gt[:, 1]))
 
 
 def detected(pred_boxes: np.ndarray, pred_scores: np.ndarray, gt_boxes: np.ndarray, *, iou_threshold: float,
@@ -91,11 +115,13 @@ class GroupRecall:
     totals: np.ndarray
     yaw_hits: np.ndarray
     yaw_totals: np.ndarray
+    extra_hits: np.ndarray
+    extra_totals: np.ndarray
 
     @staticmethod
     def empty() -> "GroupRecall":
-        g, y = len(GROUPS), len(YAW_BINS)
-        return GroupRecall(*(np.zeros(n, dtype=np.int64) for n in (g, g, y, y)))
+        g, y, e = len(GROUPS), len(YAW_BINS), len(EXTRA)
+        return GroupRecall(*(np.zeros(n, dtype=np.int64) for n in (g, g, y, y, e, e)))
 
     def add(self, hit: np.ndarray, visibility: BoxVisibility, *, min_points: int = 5) -> None:
         g = visibility.groups(min_points)
@@ -109,6 +135,9 @@ class GroupRecall:
                 (visibility.relative_yaw_deg <= hi)
             self.yaw_totals[k] += int(inside.sum())
             self.yaw_hits[k] += int((hit & inside).sum())
+        extra = visibility.extra(min_points)
+        self.extra_totals += extra.sum(axis=1)
+        self.extra_hits += (extra & hit).sum(axis=1)
 
     @staticmethod
     def _rates(hits: np.ndarray, totals: np.ndarray) -> list[float | None]:
@@ -119,6 +148,9 @@ class GroupRecall:
 
     def yaw_recall(self) -> list[float | None]:
         return self._rates(self.yaw_hits, self.yaw_totals)
+
+    def extra_recall(self) -> list[float | None]:
+        return self._rates(self.extra_hits, self.extra_totals)
 
 
 def group_recall(frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray, BoxVisibility]], *,
@@ -132,7 +164,7 @@ def group_recall(frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray, BoxV
 
 
 def table_header() -> str:
-    cols = list(GROUPS) + [f"both, yaw {int(lo)}-{int(hi)} deg" for lo, hi in YAW_BINS]
+    cols = list(GROUPS) + [f"both, yaw {int(lo)}-{int(hi)} deg" for lo, hi in YAW_BINS] + list(EXTRA)
     return "| predictions | " + " | ".join(cols) + " |\n|---|" + "---|" * len(cols)
 
 
@@ -140,9 +172,9 @@ def table_row(name: str, r: GroupRecall) -> str:
     def cell(v: float | None) -> str:
         return "" if v is None else f"{100 * v:.1f}"
 
-    return f"| {name} | " + " | ".join(cell(v) for v in r.recall() + r.yaw_recall()) + " |"
+    return f"| {name} | " + " | ".join(cell(v) for v in r.recall() + r.yaw_recall() + r.extra_recall()) + " |"
 
 
 def totals_row(r: GroupRecall) -> str:
-    counts: Sequence[int] = list(r.totals) + list(r.yaw_totals)
+    counts: Sequence[int] = list(r.totals) + list(r.yaw_totals) + list(r.extra_totals)
     return "| GT boxes | " + " | ".join(str(int(c)) for c in counts) + " |"

@@ -19,12 +19,10 @@ file) from its checkpoint, rebuilt from the config stored in it, and held outsid
 neither ``parameters()`` (so never in the optimiser) nor ``state_dict()`` (the student's checkpoint holds the
 student only), and ``student.train()`` does not reach it; it stays in eval mode (BatchNorm running statistics,
 test-time pillar limits) with ``requires_grad`` off and runs under ``no_grad``. It follows the student's
-device at each call.
+device at each call. Loading it draws nothing from the global RNG, so a resumed run keeps its random stream.
 """
 
 from __future__ import annotations
-
-from pathlib import Path
 
 import torch
 import torch.nn.functional as F
@@ -69,7 +67,8 @@ def load_teacher(path: str, *, grid: BEVGridSpec, channels: int) -> torch.nn.Mod
         section = stored.get("model", {}) if isinstance(stored, dict) else {}
         if not isinstance(section, dict) or "name" not in section:
             raise ConfigError(f"{weights}: holds no training config to rebuild the teacher from")
-        teacher = build_model(section["name"], section.get("params") or {})
+        with torch.random.fork_rng(devices=[]):  # its random init is overwritten: keep the student's RNG stream
+            teacher = build_model(section["name"], section.get("params") or {})
         if getattr(teacher, "share", None) != "points":
             raise ConfigError(f"{weights}: a {section['name']!r} model, not an early-fusion detector (share=points)")
         head_grid, c = teacher.head.grid, teacher.ego_backbone.out_channels

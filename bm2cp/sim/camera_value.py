@@ -3,17 +3,11 @@
 Reads a dataset from disk (any format :func:`bm2cp.data.datasets.open_dataset` opens) and, per frame, forms GT
 as the detector is scored on it (:class:`~bm2cp.data.cooperative.CooperativeSampleBuilder` with the default
 lite range and comm range: boxes some in-range agent lists, all corners inside ``pc_range``, ego frame). For each
-GT box it counts the ego LiDAR points inside the box and decides whether an ego camera sees it:
-
-- the box centre lies in front of the camera, at a depth of at most ``d_max`` (the camera branch's depth range,
-  50 m for OPV2V in the field's LSS configuration), and projects inside the image;
-- with a GT depth image (the simulator writes one), at least ``min_pixels`` pixels of the box's projected
-  rectangle back-project into the box (enlarged by ``margin`` in x/y, from ``margin`` above its bottom so the road
-  under the car does not count): a box hidden behind another object is not seen. Without depth images the
-  centre test alone decides.
+GT box it counts the ego LiDAR points inside the box and decides whether an ego camera sees it
+(:func:`bm2cp.data.camera_visibility.seen_by_camera`: in front, within 50 m, inside the image, not hidden).
 
 The share ``camera-seen with < sparse_points ego LiDAR points / camera-seen`` measures how often the camera is
-the ego's only usable view of an object (issue 12 asks for >= 10 %). Run as
+the ego's only usable view of an object (below about 10 % the camera can hardly matter). Run as
 ``python -m bm2cp.sim.camera_value DATASET --split test``.
 """
 
@@ -26,8 +20,9 @@ import numpy as np
 
 from bm2cp.data.cooperative import CooperativeConfig, CooperativeSampleBuilder
 from bm2cp.data.datasets import open_dataset
-from bm2cp.data.types import AgentFrame, CameraView
-from bm2cp.geometry.boxes import boxes_to_corners, points_in_boxes
+from bm2cp.data.camera_visibility import seen_by_camera
+from bm2cp.data.types import AgentFrame
+from bm2cp.geometry.boxes import points_in_boxes
 
 
 @dataclass(kw_only=True)
@@ -62,43 +57,6 @@ class CameraValue:
         return (f"frames {self.frames}, GT boxes {self.gt}, seen by an ego camera {self.camera_seen}, of those with "
                 f"< 5 ego LiDAR points {self.camera_only} ({100 * self.share_of_seen:.1f} % of camera-seen, "
                 f"{100 * self.share_of_gt:.1f} % of GT); GT with < 5 ego LiDAR points {self.lidar_sparse}")
-
-
-def seen_by_camera(cam: CameraView, boxes: np.ndarray, *, d_max: float = 50.0, min_pixels: int = 4,
-                   margin: float = 0.15) -> np.ndarray:
-    """(N,) bool: which ``boxes`` (N, 7, this agent's LiDAR frame) the camera sees (see the module docstring)."""
-    n = len(boxes)
-    if n == 0:
-        return np.zeros(0, bool)
-    to_cam = np.linalg.inv(cam.cam_to_lidar)
-    c = boxes[:, :3] @ to_cam[:3, :3].T + to_cam[:3, 3]
-    z = c[:, 2]
-    uv = (c @ cam.intrinsic.T)[:, :2] / np.maximum(z, 1e-6)[:, None]
-    seen = (z > 0) & (z <= d_max) & (uv[:, 0] >= 0) & (uv[:, 0] < cam.width) & (uv[:, 1] >= 0) & (uv[:, 1] < cam.height)
-    if cam.depth is None:
-        return seen
-    k_inv = np.linalg.inv(cam.intrinsic)
-    corners = boxes_to_corners(boxes) @ to_cam[:3, :3].T + to_cam[:3, 3]
-    grown = boxes.copy()
-    grown[:, 3:5] += 2 * margin
-    grown[:, 2] += margin / 2  # bottom raised by `margin`, top by 0
-    grown[:, 5] -= margin
-    for i in np.flatnonzero(seen):
-        cz = np.maximum(corners[i, :, 2], 1e-3)
-        cu = corners[i] @ cam.intrinsic.T
-        u, v = cu[:, 0] / cz, cu[:, 1] / cz
-        u0, u1 = int(np.clip(np.floor(u.min()), 0, cam.width)), int(np.clip(np.ceil(u.max()), 0, cam.width))
-        v0, v1 = int(np.clip(np.floor(v.min()), 0, cam.height)), int(np.clip(np.ceil(v.max()), 0, cam.height))
-        d = cam.depth[v0:v1, u0:u1]
-        jj, ii = np.nonzero(d > 0)
-        if jj.size < min_pixels:
-            seen[i] = False
-            continue
-        pix = np.stack([ii + u0, jj + v0, np.ones_like(ii)], axis=1).astype(np.float64)
-        p_cam = (pix @ k_inv.T) * d[jj, ii, None]
-        p = p_cam @ cam.cam_to_lidar[:3, :3].T + cam.cam_to_lidar[:3, 3]
-        seen[i] = int(points_in_boxes(p, grown[i:i + 1])[:, 0].sum()) >= min_pixels
-    return seen
 
 
 def measure_agent(ego: AgentFrame, gt_boxes: np.ndarray, *, sparse_points: int = 5, d_max: float = 50.0,

@@ -160,3 +160,13 @@ def test_config_validation_and_yaml():
     with pytest.raises(ConfigError, match="cfg.yaml"):
         config_from_dict(CooperativeConfig, {"sensors": "ego=radar"}, "cfg.yaml")
     assert dataclasses.replace(cfg, sensors="").sensors == ""
+
+
+def test_max_cameras_keeps_the_first_cameras_of_every_agent():
+    a = [agent(0, 0, 0, n_cameras=4), agent(1, 10, 0, n_cameras=3), agent(2, -10, 0, n_cameras=0)]
+    s = builder(max_cameras=2).build(frame(a))
+    assert [None if x.cameras is None else [c.name for c in x.cameras] for x in s.agents] == [
+        ["camera0", "camera1"], ["camera0", "camera1"], None]
+    assert [len(x.cameras) for x in builder().build(frame(a)).agents[:2]] == [4, 3]
+    with pytest.raises(ConfigError, match="max_cameras"):
+        CooperativeConfig(max_cameras=0)

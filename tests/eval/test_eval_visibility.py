@@ -71,5 +71,25 @@ def test_detected_and_group_recall() -> None:
     np.testing.assert_array_equal(r.hits, [1, 1, 0, 0])
     np.testing.assert_array_equal(r.yaw_totals, [0, 2, 0])
     assert r.recall() == [0.5, 0.5, 0.0, 0.0] and r.yaw_recall() == [None, 0.5, None]
-    assert table_row("m", r) == "| m | 50.0 | 50.0 | 0.0 | 0.0 |  | 50.0 |  |"
+    # distances 5, 15, 25, 35 m: 0-20 m holds A (hit) and B, 20-35 m C, >= 35 m D; no camera in these samples
+    np.testing.assert_array_equal(r.extra_totals, [0, 4, 2, 2])
+    np.testing.assert_array_equal(r.extra_hits, [0, 2, 0, 0])
+    assert table_row("m", r) == "| m | 50.0 | 50.0 | 0.0 | 0.0 |  | 50.0 |  |  | 50.0 | 0.0 | 0.0 |"
     assert GroupRecall.empty().recall() == [None] * 4
+
+
+def test_camera_seen_with_few_ego_points() -> None:
+    """A camera 20 m ahead sees C and D (5 and 15 m in front of it), on which the ego LiDAR has 0 and 3 points."""
+    import dataclasses
+
+    from bm2cp.data.types import CameraView
+
+    s = _sample()
+    cam = CameraView(name="camera0", image=np.zeros((96, 128, 3), np.uint8),
+                     intrinsic=np.array([[60.0, 0, 64], [0, 60.0, 48], [0, 0, 1]]),
+                     cam_to_lidar=np.array([[0, 0, 1, 20], [-1, 0, 0, 0], [0, -1, 0, 0], [0, 0, 0, 1.0]]))
+    s.agents[0] = dataclasses.replace(s.agents[0], cameras=[cam])  # camera 20 m ahead of the LiDAR, looking +x
+    vis = box_visibility(s)
+    np.testing.assert_array_equal(vis.camera_seen, [False, False, True, True])
+    np.testing.assert_array_equal(vis.extra(5)[0], [False, False, True, True])
+    np.testing.assert_array_equal(vis.extra(3)[0], [False, False, True, False])  # D's 3 points are enough

@@ -184,7 +184,9 @@ def test_teacher_loads_from_a_run_folder_and_bad_teachers_give_one_line_errors(t
     early = build_model("early", params)
     run = _save_run(tmp_path / "early", early, "early", params)
     student = build_model("disconet", {**params, "distill": {"teacher": str(run)}})
+    rng_state = torch.get_rng_state()
     loaded = student.aux_loss.teacher
+    assert torch.equal(torch.get_rng_state(), rng_state)  # a resumed run's random stream is not shifted
     assert all(torch.equal(a, b) for a, b in zip(loaded.state_dict().values(), early.state_dict().values()))
     assert not loaded.training and not any(p.requires_grad for p in loaded.parameters())
     assert "distill" in student.loss(student(tiny_batch), tiny_batch).terms
@@ -200,9 +202,10 @@ def test_teacher_loads_from_a_run_folder_and_bad_teachers_give_one_line_errors(t
     assert "train it first" in error("")
     assert "no such run folder" in error(str(tmp_path / "missing"))
     other = {"scale": "lite", **TINY, "backbone": {**TINY["backbone"], "upsample_filters": [8, 8, 8]}}
-    assert "not the student's" in error(str(_save_run(tmp_path / "narrow", build_model("early", other), "early", other)))
-    assert "not an early-fusion" in error(str(_save_run(tmp_path / "nf", build_model("no_fusion", params), "no_fusion",
-                                                        params)))
+    narrow = _save_run(tmp_path / "narrow", build_model("early", other), "early", other)
+    assert "not the student's" in error(str(narrow))
+    no_fusion = _save_run(tmp_path / "nf", build_model("no_fusion", params), "no_fusion", params)
+    assert "not an early-fusion" in error(str(no_fusion))
     # The student's own checkpoint evaluates without the teacher file.
     student_run = _save_run(tmp_path / "student", student, "disconet", {**params, "distill": {"teacher": str(run)}})
     fresh = build_model("disconet", {**params, "distill": {"teacher": str(tmp_path / "deleted")}})

@@ -174,7 +174,7 @@ def test_overfits_synthetic_frames():
     assert _ap(model, batch) == 0.0
     opt = torch.optim.Adam(model.parameters(), lr=5e-3)
     first = None
-    for _ in range(60):
+    for _ in range(80):
         loss = model.loss(model(batch), batch)
         first = first if first is not None else loss.total.item()
         opt.zero_grad()

@@ -3,7 +3,8 @@
 import numpy as np
 
 from bm2cp.data.types import AgentFrame, CameraView
-from bm2cp.sim.camera_value import CameraValue, measure_agent, seen_by_camera
+from bm2cp.data.camera_visibility import seen_by_camera
+from bm2cp.sim.camera_value import CameraValue, measure_agent
 
 CV_TO_LIDAR = np.array([[0.0, 0.0, 1.0, 0.0], [-1.0, 0.0, 0.0, 0.0], [0.0, -1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]])
 H, W, F = 150, 200, 100.0

@@ -98,6 +98,8 @@ class ImageEncoder(nn.Module):
         return h, w
 
     def forward(self, images: torch.Tensor) -> ImageFeatures:
-        """images (M, 3, H, W) -> :class:`ImageFeatures` at ``feature_size(H, W)``."""
-        x = self.trunk(images)
+        """images (M, 3, H, W) -> :class:`ImageFeatures` at ``feature_size(H, W)`` (channels-last strides)."""
+        # Channels-last input makes oneDNN run every conv, batch norm and ReLU of the encoder in NHWC: about 1.5x
+        # faster forward + backward on CPU at one thread (benchmarks/bench_speed.py); same values.
+        x = self.trunk(images.contiguous(memory_format=torch.channels_last))
         return ImageFeatures(depth_logits=self.depth_head(x), features=self.image_head(x))

@@ -3,7 +3,8 @@
 At every BEV cell, the ego's feature is the query and every agent holding data at that cell (ego included)
 gives a key and a value; learned 1x1-conv projections (q, k, v, out), ``heads`` heads of ``C / heads``
 channels, scaled dot-product softmax over the agents, output projection added to the ego feature
-(residual). Computed on maps directly (1x1 convs), no per-cell loop.
+(residual). Computed on whole maps, no per-cell loop: channels-last, each 1x1 projection one GEMM over all
+cells (the conv weights are kept, so checkpoints are those of 1x1 convs).
 Choice: the ego queries and the result is the ego's fused cell, as OpenCOOD's AttFusion keeps only the
 ego's output of the agents' self-attention; unlike the BM2CP release (single-head, parameter-free), this
 attention has learned projections and several heads.
@@ -26,7 +27,6 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from bm2cp.models.fusion.collab import pad_agents
 from bm2cp.models.parts import CollabFusion
 
 #: LayerNorm epsilon of the q / k inputs (PyTorch's default); an all-zero cell normalises to zeros.
@@ -59,26 +59,46 @@ class CellAttention(nn.Module):
             nn.init.xavier_uniform_(proj.weight)
             nn.init.zeros_(proj.bias)
 
-    def scores(self, x: torch.Tensor, mask: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        b, a, c, h, w = x.shape
+    def linear(self, conv: nn.Conv2d, x: torch.Tensor) -> torch.Tensor:
+        """One of the 1x1 projections applied to channels-last (..., C) cells, as one GEMM (PyTorch runs these 1x1
+        convs on its unblocked slow path on CPU)."""
+        return F.linear(x, conv.weight.view(conv.out_channels, conv.in_channels), conv.bias)
+
+    def cell_logits(self, x: torch.Tensor, keep: torch.Tensor) -> torch.Tensor:
+        """x (..., A, C) agents of each cell (ego first), keep (..., A) bool -> (..., A, heads), -inf where not kept."""
+        *lead, a, c = x.shape
         d = c // self.heads
-        normed = channel_norm(x.reshape(b * a, c, h, w))
-        q = self.q(normed.view(b, a, c, h, w)[:, 0]).view(b, 1, self.heads, d, h, w)
-        k = self.k(normed).view(b, a, self.heads, d, h, w)
-        logits = (q * k).sum(dim=3) / math.sqrt(d)  # (B, A, heads, H, W)
-        logits = logits.masked_fill(mask <= 0, float("-inf"))
+        normed = F.layer_norm(x, (c,), eps=NORM_EPS)
+        q = self.linear(self.q, normed[..., 0, :]).view(*lead, 1, self.heads, d)
+        k = self.linear(self.k, normed).view(*lead, a, self.heads, d)
+        logits = (q * k).sum(dim=-1) / math.sqrt(d)
+        return logits.masked_fill(~keep[..., None], float("-inf"))
+
+    def mix(self, x: torch.Tensor, keep: torch.Tensor) -> torch.Tensor:
+        """x (..., A, C), keep (..., A) -> (..., C): the attention-weighted values, before the output projection."""
+        *lead, a, c = x.shape
+        weights = torch.softmax(self.cell_logits(x, keep), dim=-2)  # (..., A, heads)
+        v = self.linear(self.v, x).view(*lead, a, self.heads, c // self.heads)
+        return (weights.unsqueeze(-1) * v).sum(dim=-3).reshape(*lead, c)
+
+    def scores(self, x: torch.Tensor, mask: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        logits = self.cell_logits(x.permute(0, 3, 4, 1, 2), (mask > 0)[:, :, 0].permute(0, 2, 3, 1))
+        logits = logits.permute(0, 3, 4, 1, 2)  # (B, A, heads, H, W)
         return logits, torch.softmax(logits, dim=1)
 
     def forward(self, x: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
-        b, a, c, h, w = x.shape
-        _, weights = self.scores(x, mask)
-        v = self.v(x.reshape(b * a, c, h, w)).view(b, a, self.heads, c // self.heads, h, w)
-        fused = (weights.unsqueeze(3) * v).sum(dim=1).reshape(b, c, h, w)
-        return x[:, 0] + self.out(fused)
+        cells = x.permute(0, 3, 4, 1, 2)  # (B, H, W, A, C)
+        fused = self.mix(cells, (mask > 0)[:, :, 0].permute(0, 2, 3, 1))
+        return (cells[..., 0, :] + self.linear(self.out, fused)).permute(0, 3, 1, 2).contiguous()
 
 
 class AttentionFusion(CollabFusion):
-    """Collaborative fusion by :class:`CellAttention` (OpenCOOD ``att`` / Where2comm's fusion)."""
+    """Collaborative fusion by :class:`CellAttention` (OpenCOOD ``att`` / Where2comm's fusion).
+
+    Only the cells where some collaborator holds data are attended: at the others the ego's softmax has the ego
+    alone (weight exactly 1, the masked agents exactly 0) and the result is ``x_ego + out(v(x_ego))``, with zero
+    gradient into the q / k projections, so skipping their attention computes the same values and gradients.
+    """
 
     def __init__(self, *, channels: int, heads: int = 4) -> None:
         super().__init__()
@@ -86,7 +106,31 @@ class AttentionFusion(CollabFusion):
         self.attention = CellAttention(channels=channels, heads=heads)
 
     def forward(self, features: torch.Tensor, mask: torch.Tensor, record_len: torch.Tensor) -> torch.Tensor:
-        x, m = pad_agents(features, mask, record_len)
-        m = m.clone()
-        m[:, 0] = 1.0  # the ego always attends to itself, so the softmax is never empty
-        return self.attention(x, m)
+        a_tot, c, h, w = features.shape
+        hw = h * w
+        device = features.device
+        counts = record_len.to(device).long()
+        b, a_max = int(counts.numel()), int(counts.max())
+        starts = torch.cumsum(counts, 0) - counts
+        sample = torch.repeat_interleave(torch.arange(b, device=device), counts)
+        rows = features.permute(0, 2, 3, 1).reshape(a_tot * hw, c)  # channels-last cells of every agent
+        held = (mask > 0).reshape(a_tot, hw)
+        ego = rows.view(a_tot, hw, c).index_select(0, starts).reshape(b * hw, c)
+        att = self.attention
+        fused = att.linear(att.v, ego)
+        # Cells of sample b where a collaborator holds data: the only ones whose softmax has several agents.
+        others = (held & (torch.arange(a_tot, device=device) != starts[sample])[:, None]).to(features.dtype)
+        shared = torch.zeros(b, hw, dtype=features.dtype, device=device).index_add_(0, sample, others) > 0
+        sel = torch.nonzero(shared.reshape(-1), as_tuple=False).reshape(-1)  # flat b * hw + cell
+        if sel.numel():
+            sb, cell = torch.div(sel, hw, rounding_mode="floor"), sel % hw
+            slot = torch.arange(a_max, device=device)
+            real = slot[None, :] < counts[sb][:, None]  # (N, A_max); padding slots read the ego, masked out
+            agent = torch.where(real, starts[sb][:, None] + slot[None, :], starts[sb][:, None])
+            flat = agent * hw + cell[:, None]
+            keep = real & held.reshape(-1)[flat]
+            keep[:, 0] = True  # the ego always attends to itself, so the softmax is never empty
+            cells = rows.index_select(0, flat.reshape(-1)).view(sel.numel(), a_max, c)
+            fused = fused.index_copy(0, sel, att.mix(cells, keep))
+        out = ego + att.linear(att.out, fused)
+        return out.view(b, h, w, c).permute(0, 3, 1, 2).contiguous()
