@@ -34,7 +34,13 @@ def row(value: str, r: dict, mark: str = "") -> str:
     ap = r["ap"]
     comm = r["communication"]
     return (f"| {value}{mark} | {100 * ap['0.3']:.2f} | {100 * ap['0.5']:.2f} | {100 * ap['0.7']:.2f} "
-            f"| {comm['log2_value_elements']:.2f} | {comm['mean_bytes'] / 1024:.1f} |")
+            f"| {comm['log2_value_elements']:.2f} | {_l0(comm)} | {comm['mean_bytes'] / 1024:.1f} |")
+
+
+def _l0(comm: dict) -> str:
+    """The paper's log2 of the non-zero values sent (n/a for result files written before it was counted)."""
+    v = comm.get("log2_l0")
+    return "n/a" if v is None else f"{v:.2f}"
 
 
 def main() -> int:
@@ -69,7 +75,8 @@ def main() -> int:
     chosen = max(ok, key=float)
     test = {v: evaluate(args.run, args.test_split, args.key, v, args.out / f"{args.test_split}-{v}.yaml",
                         args.overrides, bm2cp) for v in args.values}
-    head = f"| {args.key} | AP@0.3 | AP@0.5 | AP@0.7 | log2 volume | KiB / frame |\n|---|---|---|---|---|---|"
+    head = (f"| {args.key} | AP@0.3 | AP@0.5 | AP@0.7 | log2 values | log2 L0 (paper) | KiB / frame |\n"
+            "|---|---|---|---|---|---|---|")
     print(f"{args.run} on {args.test_split} (* = chosen on {args.val_split}: largest value within "
           f"{args.tolerance} AP@0.5 points of the best)")
     print(head)

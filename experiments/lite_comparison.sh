@@ -1,16 +1,21 @@
 #!/usr/bin/env bash
-# Reproduces the lite comparison tables of the README: simulate the synthetic opv2v-lite data, train every method
-# with the packaged lite schedule (12 epochs, warm-up + cosine) on one CPU thread each (two lanes in parallel on
-# a 2-core machine), evaluate on the test split, then BM2CP's missing-sensor rows, the localization-noise rows
-# (with and without pose correction) and the bandwidth sweeps of Where2comm (operating point chosen on validation)
-# and BM2CP.
+# Reproduces the lite tables of the README on one code base: simulate the synthetic opv2v-lite data, train every
+# method with the packaged lite schedule (12 epochs, warm-up + cosine) on one CPU thread each (two lanes in
+# parallel on a 2-core machine), evaluate on the test split, then
+#   - Table 1: every method (late fusion = the no_fusion detector with boxes sent, `--fusion late`);
+#   - Table 2: BM2CP's 7 missing-sensor rows, trained without and with sensor drop-out (data.sensor_dropout);
+#   - Table 3 a/b/c: the six ablation variants and BM2CP itself, trained at a common 6-epoch schedule;
+#   - Table 4: number of agents 1-5 and of cameras 1-4 (BM2CP);
+#   - localization noise 0 / 0.2 / 0.4 / 0.6 for attention, where2comm, bm2cp and bm2cp --pose-correction;
+#   - the bandwidth sweeps of Where2comm and BM2CP (operating points chosen on validation);
+#   - recall by who sees each box, by distance, and on boxes only the ego camera sees (few ego LiDAR points);
+#   - which cells BM2CP's collaborators send and how calibrated its importance map is (comm_cells.py).
 #
 #   experiments/lite_comparison.sh [DATA_DIR] [RUNS_DIR] [KEY=VALUE ...]
 #
-# Defaults: data/opv2v-lite runs/lite. KEY=VALUE overrides go to every `bm2cp train`: the README's table uses
-# none (the packaged 12 epochs); the earlier tables used optim.epochs=6 and optim.epochs=3 (with the backbone's
-# older upsampling, model.params.backbone.upsample=corner). Late fusion is the no_fusion detector with boxes
-# sent (`--fusion late`). Training and the sweeps resume: rerun the script after an interruption.
+# Defaults: data/opv2v-lite runs/lite. KEY=VALUE overrides go to every `bm2cp train` (none for the README's
+# tables). Training and evaluation resume: rerun the script after an interruption (result files that exist are
+# kept). DiscoNet's teacher is the early-fusion run, so `early` trains before `disconet` in its lane.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 DATA=${1:-data/opv2v-lite}
@@ -18,58 +23,83 @@ RUNS=${2:-runs/lite}
 shift $(( $# < 2 ? $# : 2 ))
 TRAIN_OVERRIDES=("$@")
 BM2CP=${BM2CP:-.venv/bin/bm2cp}
+PY="$(dirname "$BM2CP")/python"
 export OMP_NUM_THREADS=1 MKL_NUM_THREADS=1
-mkdir -p "$RUNS/results/table2" "$RUNS/results/noise" "$RUNS/results/robust" "$RUNS/results/depth_eval"
+R="$RUNS/results"
+mkdir -p "$R"/{table2,table2_dropout,table3,agents,cameras,noise,robust}
 
 $BM2CP simulate --preset opv2v-lite --out "$DATA" --scenarios train=12,validate=3,test=4 --frames 40 --seed 2023 \
   --workers 2
+"$PY" -m bm2cp.sim.camera_value "$DATA" --split test > "$R/camera_value.txt"
 
-lane() {
+train() {  # train EXPERIMENT RUN_NAME [overrides...]
+  local exp=$1 name=$2; shift 2
+  $BM2CP train "lite-$exp" "data.root=$DATA" data.num_workers=0 run.progress=false \
+    ${TRAIN_OVERRIDES[@]+"${TRAIN_OVERRIDES[@]}"} "$@" --out "$RUNS/$name" --resume > "$RUNS/$name.train.log" 2>&1
+}
+evaluate() {  # evaluate RUN_NAME [eval options...]: the test split, predictions kept
+  local name=$1; shift
+  [ -f "$R/$name.yaml" ] || $BM2CP eval "$RUNS/$name" --split test --save-predictions "$R/$name.npz" \
+    --out "$R/$name.yaml" "$@" > "$RUNS/$name.eval.log" 2>&1
+}
+lane() {  # lane NAME ...: train and evaluate each method of Table 1
   for m in "$@"; do
-    $BM2CP train "lite-$m" "data.root=$DATA" data.num_workers=0 run.progress=false ${TRAIN_OVERRIDES[@]+"${TRAIN_OVERRIDES[@]}"} \
-      --out "$RUNS/$m" --resume > "$RUNS/$m.train.log" 2>&1
-    $BM2CP eval "$RUNS/$m" --split test --save-predictions "$RUNS/results/$m.npz" --out "$RUNS/results/$m.yaml" \
-      > "$RUNS/$m.eval.log" 2>&1
+    case $m in
+      disconet) train disconet disconet "model.params.distill.teacher=$RUNS/early" ;;
+      bm2cp_dropout) train bm2cp bm2cp_dropout data.sensor_dropout.lidar_prob=0.1 data.sensor_dropout.camera_prob=0.1 ;;
+      *) train "$m" "$m" ;;
+    esac
+    evaluate "$m"
   done
 }
-lane bm2cp no_fusion early concat &
-lane attention where2comm max &
+ablations() {  # Table 3 at the common 6-epoch schedule, BM2CP retrained at it
+  for m in bm2cp bm2cp_modal_equal bm2cp_modal_none bm2cp_depth_none bm2cp_depth_ego bm2cp_collab_max \
+           bm2cp_collab_concat; do
+    train bm2cp "table3/$m" model.name="$m" optim.epochs=6
+    [ -f "$R/table3/$m.yaml" ] || $BM2CP eval "$RUNS/table3/$m" --split test --out "$R/table3/$m.yaml" > /dev/null
+  done
+}
+mkdir -p "$RUNS/table3"
+lane bm2cp no_fusion early disconet concat when2com v2vnet &
+lane attention where2comm max bm2cp_dropout cobevt v2xvit &
 wait
-$BM2CP eval "$RUNS/no_fusion" --split test --fusion late --save-predictions "$RUNS/results/late.npz" \
-  --out "$RUNS/results/late.yaml" > /dev/null
-# recall by who sees each GT box (ego / others / both, by relative yaw): where each fusion gains or loses
-"$(dirname "$BM2CP")/python" experiments/visibility_recall.py "$RUNS/no_fusion" "data.root=$DATA" \
-  "$RUNS"/results/{no_fusion,late,early,max,concat,attention,where2comm,bm2cp}.npz > "$RUNS/results/visibility.md"
+ablations
+[ -f "$R/late.yaml" ] || $BM2CP eval "$RUNS/no_fusion" --split test --fusion late --save-predictions "$R/late.npz" \
+  --out "$R/late.yaml" > /dev/null
 
-for s in ego=camera,nearby=lidar ego=camera,nearby=both ego=lidar,nearby=lidar ego=lidar,nearby=both \
-         ego=both,nearby=camera ego=both,nearby=lidar; do
-  $BM2CP eval "$RUNS/bm2cp" --split test --sensors "$s" --out "$RUNS/results/table2/$s.yaml" > /dev/null
+"$PY" experiments/visibility_recall.py "$RUNS/no_fusion" "data.root=$DATA" \
+  "$R"/{no_fusion,late,early,max,concat,attention,where2comm,when2com,v2vnet,disconet,cobevt,v2xvit,bm2cp}.npz \
+  > "$R/visibility.md"
+"$PY" experiments/comm_cells.py "$RUNS/bm2cp" "data.root=$DATA" --split test > "$R/bm2cp_comm_cells.md"
+
+for run in bm2cp bm2cp_dropout; do  # Table 2: the paper's 7 rows (ego, nearby)
+  out=$R/table2; [ $run = bm2cp ] || out=$R/table2_dropout
+  for s in ego=camera,nearby=lidar ego=camera,nearby=both ego=lidar,nearby=lidar ego=lidar,nearby=both \
+           ego=both,nearby=camera ego=both,nearby=lidar ego=both,nearby=both; do
+    [ -f "$out/$s.yaml" ] || $BM2CP eval "$RUNS/$run" --split test --sensors "$s" --out "$out/$s.yaml" > /dev/null
+  done
 done
-# the gap left by the preference mask: the same weights with every cell sent
-$BM2CP eval "$RUNS/bm2cp" --split test model.params.preference.{lidar,camera,normal,no_hybrid}_threshold=0 \
-  --out "$RUNS/results/bm2cp_sendall.yaml" > /dev/null
-for d in none ego; do  # cooperative depth switched off at evaluation time (the trained model uses all)
-  $BM2CP eval "$RUNS/bm2cp" --split test "model.params.camera.depth_mode=$d" --out "$RUNS/results/depth_eval/$d.yaml" > /dev/null
+for n in 1 2 3 4 5; do  # Table 4a / 4b
+  [ -f "$R/agents/$n.yaml" ] || $BM2CP eval "$RUNS/bm2cp" --split test --max-agents "$n" --out "$R/agents/$n.yaml" > /dev/null
 done
-"$(dirname "$BM2CP")/python" experiments/comm_sweep.py "$RUNS/where2comm" "data.root=$DATA" \
-  --out "$RUNS/results/where2comm_sweep" \
-  --values 0.01 0.02 0.03 0.05 0.07 0.1 0.15 0.2 0.3 | tee "$RUNS/results/where2comm_sweep.md"
-W2C=$(awk '/^value:/{print $2}' "$RUNS/results/where2comm_sweep/chosen.yaml")  # chosen on validation
-# BM2CP's bandwidth knob: the hybrid cells' threshold of the preference map (paper: 0, every hybrid cell sent)
-"$(dirname "$BM2CP")/python" experiments/comm_sweep.py "$RUNS/bm2cp" "data.root=$DATA" \
-  --key model.params.preference.hybrid_threshold --out "$RUNS/results/bm2cp_sweep" --values 0.0 0.02 0.05 0.1 0.2 \
-  | tee "$RUNS/results/bm2cp_sweep.md"
+for n in 1 2 3 4; do
+  [ -f "$R/cameras/$n.yaml" ] || $BM2CP eval "$RUNS/bm2cp" --split test --max-cameras "$n" --out "$R/cameras/$n.yaml" > /dev/null
+done
+
+"$PY" experiments/comm_sweep.py "$RUNS/where2comm" "data.root=$DATA" --out "$R/where2comm_sweep" \
+  --values 0.01 0.02 0.03 0.05 0.07 0.1 0.15 0.2 0.3 | tee "$R/where2comm_sweep.md"
+W2C=$(awk '/^value:/{print $2}' "$R/where2comm_sweep/chosen.yaml")  # chosen on validation
+# BM2CP's bandwidth knob: the hybrid cells' threshold (paper: 0, every hybrid cell sent); the others stay 0.5
+"$PY" experiments/comm_sweep.py "$RUNS/bm2cp" "data.root=$DATA" --key model.params.preference.hybrid_threshold \
+  --out "$R/bm2cp_sweep" --values 0.0 0.02 0.05 0.1 0.2 0.3 0.5 | tee "$R/bm2cp_sweep.md"
+
 for n in 0.2 0.4 0.6; do
   for m in bm2cp attention; do
-    $BM2CP eval "$RUNS/$m" --split test --noise-std "$n" --out "$RUNS/results/noise/$m-$n.yaml" > /dev/null
+    [ -f "$R/noise/$m-$n.yaml" ] || $BM2CP eval "$RUNS/$m" --split test --noise-std "$n" --out "$R/noise/$m-$n.yaml" > /dev/null
   done
-  $BM2CP eval "$RUNS/where2comm" --split test --noise-std "$n" "model.params.comm.threshold=$W2C" \
-    --out "$RUNS/results/noise/where2comm-$W2C-$n.yaml" > /dev/null
-  $BM2CP eval "$RUNS/bm2cp" --split test --noise-std "$n" --pose-correction \
-    --out "$RUNS/results/robust/bm2cp-$n.yaml" > /dev/null
+  [ -f "$R/noise/where2comm-$W2C-$n.yaml" ] || $BM2CP eval "$RUNS/where2comm" --split test --noise-std "$n" \
+    "model.params.comm.threshold=$W2C" --out "$R/noise/where2comm-$W2C-$n.yaml" > /dev/null
+  [ -f "$R/robust/bm2cp-$n.yaml" ] || $BM2CP eval "$RUNS/bm2cp" --split test --noise-std "$n" --pose-correction \
+    --out "$R/robust/bm2cp-$n.yaml" > /dev/null
 done
-$BM2CP eval "$RUNS/bm2cp" --split test --noise-std 0.6 --pose-correction --pose-boxes all \
-  --out "$RUNS/results/robust/bm2cp-all-0.6.yaml" > /dev/null
-$BM2CP eval "$RUNS/attention" --split test --noise-std 0.6 --pose-correction \
-  --out "$RUNS/results/robust/attention-0.6.yaml" > /dev/null
-echo "results in $RUNS/results"
+echo "results in $R"
