@@ -6,6 +6,8 @@ old and new interleaved in one run, medians, one thread by default (the CPU trai
 - Voxeliser: one 120k-point cloud (uniform over a box larger than the lite range) on the lite pillar grid, 32
   points / 32000 pillars; also spconv 2.x's CPU ``PointToVoxel`` when ``spconv`` is importable (optional: it is
   not a dependency of the project), with a check that its pillars equal ours.
+- Fusion stage (``receive_bev`` + ``AttentionFusion``, forward + backward) of 2 samples x 3 agents, 96 channels on
+  the lite head grid, collaborators sending a random quarter of their cells from yawed poses.
 - Training step (forward + loss + backward + Adam step) and eval latency (forward + decoding) of lite models on
   2 samples x 3 agents (``bench_train``'s synthetic frame: ``--points`` uniform points per agent, cameras for
   camera models). The reference run swaps ``reference_code()`` in; weights and optimiser state are restored
@@ -31,6 +33,11 @@ from reference_impl import reference_code, voxelize as reference_voxelize  # noq
 
 from bm2cp.data.collate import Collator  # noqa: E402
 from bm2cp.data.voxelize import voxelize  # noqa: E402
+from bm2cp.geometry.poses import pose_from_xyz_yaw  # noqa: E402
+from bm2cp.models.comm.message import pack_bev  # noqa: E402
+from bm2cp.models.fusion.attention import AttentionFusion  # noqa: E402
+from bm2cp.models.parts import AgentFeatures, CommOutput  # noqa: E402
+import bm2cp.models.detector as detector  # noqa: E402
 from bm2cp.models.config import detector_config  # noqa: E402
 from bm2cp.models.zoo import build_model  # noqa: E402
 
@@ -75,6 +82,33 @@ def bench_voxelize(reps: int) -> None:
         for k, fn in fns.items():
             times[k].append(_timed(fn))
     _report("voxelize 120k points", times, 1e3, "ms")
+
+
+def bench_fusion_stage(reps: int) -> None:
+    torch.manual_seed(0)
+    grid = detector_config({"scale": "lite"}).grid.spec()
+    c, ny, nx = 96, grid.ny, grid.nx
+    fusion = AttentionFusion(channels=c, heads=4)
+    bev = torch.relu(torch.randn(6, c, ny, nx))
+    sent = torch.rand(6, 1, ny, nx) < 0.25
+    to_ego = torch.stack([torch.tensor(pose_from_xyz_yaw(10.0 * (a % 3), 2.0 * (a % 3), 0.0, 0.3 * (a % 3)),
+                                       dtype=torch.float32) for a in range(6)])
+    record_len = torch.tensor([3, 3])
+
+    def run() -> None:
+        x = bev.clone().requires_grad_(True)
+        msgs = [[pack_bev(sender=j, receiver=0, features=x[s + j], mask=sent[s + j], transform=to_ego[s + j])
+                 for j in (1, 2)] for s in (0, 3)]
+        feats = AgentFeatures(bev=x, grid=grid, valid=torch.ones(6, dtype=torch.bool), occupancy=torch.ones(6, 1, ny, nx))
+        maps, mask = detector.receive_bev(feats, CommOutput(mask=sent.float(), messages=msgs), record_len)
+        fusion(maps, mask, record_len).square().mean().backward()
+
+    times = {"old": [], "new": []}
+    for _ in range(reps * 2):
+        for variant in ("old", "new"):
+            with reference_code() if variant == "old" else contextlib.nullcontext():
+                times[variant].append(_timed(run))
+    _report("fusion stage fwd+bwd", times, 1e3, "ms")
 
 
 def bench_model(name: str, reps: int, points: int) -> None:
@@ -125,11 +159,12 @@ def main() -> int:
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--reps", type=int, default=5, help="interleaved old/new repetitions (voxeliser: 4x)")
     ap.add_argument("--points", type=int, default=15000, help="points per agent in the model batches")
-    ap.add_argument("--models", default="no_fusion,bm2cp")
+    ap.add_argument("--models", default="no_fusion,attention,bm2cp")
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     print(f"torch threads {torch.get_num_threads()}; medians of {args.reps} interleaved repetitions")
     bench_voxelize(args.reps)
+    bench_fusion_stage(args.reps)
     for name in filter(None, args.models.split(",")):
         bench_model(name, args.reps, args.points)
     return 0
