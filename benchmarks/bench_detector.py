@@ -2,13 +2,15 @@
 peak memory, and what each frame transmits.
 
     .venv/bin/python benchmarks/bench_detector.py [--scale lite] [--methods a,b] [--device cpu|cuda]
-        [--points 30000] [--iters 10] [--batch 2] [--threads N]
+        [--points 30000] [--iters 10] [--batch 2] [--threads N] [--params JSON]
 
 Each method runs in its own subprocess so that its peak memory (CPU: max RSS; CUDA: max allocated) is its own.
 Input: a synthetic frame of 3 agents, ``--points`` points each (ground + car surfaces, 20 cars) inside the
 scale's range. The models are untrained, so where2comm's selection (and late fusion's box count) is not
-representative of a trained model's communication. Latency = forward + postprocess, eval mode, median over ``--iters`` after 2 warm-ups. Training
-= forward + loss + backward + Adam step on ``--batch`` samples of 3 agents.
+representative of a trained model's communication. Latency = forward + postprocess, eval mode, median over
+``--iters`` after 2 warm-ups. Training = forward + loss + backward + Adam step on ``--batch`` samples of 3 agents.
+V2X-ViT reads the batch's node types and delays: the synthetic batch has vehicles only, delay 0. DiscoNet trains
+without its teacher (``METHOD_PARAMS``).
 """
 
 from __future__ import annotations
@@ -31,7 +33,13 @@ from bm2cp.geometry.poses import pose_from_xyz_yaw
 from bm2cp.models.config import detector_config
 from bm2cp.models.zoo import build_model
 
-METHODS = ["no_fusion", "late", "early", "fcooper", "concat", "attention", "where2comm"]
+METHODS = ["no_fusion", "late", "early", "fcooper", "concat", "attention", "where2comm", "when2com", "v2vnet",
+           "disconet", "cobevt", "v2xvit"]
+
+#: Per-method parameters over the scale's preset. DiscoNet's student trains without its early-fusion teacher
+#: (``distill.weight`` 0): the benchmark has no trained teacher, so its training step leaves out the teacher's
+#: no-grad forward (about an ``early`` inference, the latency column's early row) and the KL term.
+METHOD_PARAMS = {"disconet": {"distill": {"weight": 0.0}}}
 
 
 def synthetic_sample(rng: np.random.Generator, pc_range: list[float], n_points: int, n_agents: int = 3):
@@ -74,7 +82,8 @@ def run_one(method: str, args: argparse.Namespace) -> dict:
     torch.manual_seed(0)
     rng = np.random.default_rng(0)
     pc_range = detector_config({"scale": args.scale}).grid.pc_range
-    model = build_model(method, {"scale": args.scale}).to(device)
+    model = build_model(method, {"scale": args.scale, **METHOD_PARAMS.get(method, {}), **json.loads(args.params)})
+    model = model.to(device)
     frame = make_batch([synthetic_sample(rng, pc_range, args.points)]).to(device)
     train = make_batch([synthetic_sample(rng, pc_range, args.points) for _ in range(args.batch)]).to(device)
 
@@ -126,6 +135,8 @@ def main() -> int:
     ap.add_argument("--iters", type=int, default=10)
     ap.add_argument("--batch", type=int, default=2, help="training samples per step (3 agents each)")
     ap.add_argument("--threads", type=int, default=0, help="torch CPU threads (0 = torch's default)")
+    ap.add_argument("--params", default="{}", help="JSON merged over every method's preset, e.g. "
+                    "'{\"fusion\": {\"v2vnet\": {\"rounds\": 2}}}'")
     ap.add_argument("--one", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.threads > 0:
@@ -135,11 +146,14 @@ def main() -> int:
         return 0
     print(f"device {args.device}, torch threads {torch.get_num_threads()}, scale {args.scale}, "
           f"{args.points} points/agent, 3 agents/frame, train batch {args.batch}")
+    for method, extra in METHOD_PARAMS.items():
+        if method in args.methods.split(","):
+            print(f"{method} runs with {extra}" + (" (student without its teacher)" if method == "disconet" else ""))
     print(f"{'method':<11} {'latency ms':>10} {'train step s':>12} {'samples/s':>9} {'peak MB':>8} {'params M':>8} "
           f"{'comm log2':>9} {'comm kB':>9}")
     for method in args.methods.split(","):
         cmd = [sys.executable, __file__, "--one", method] + [f"--{k}={getattr(args, k)}" for k in
-                                                              ("scale", "device", "points", "iters", "batch", "threads")]
+                                                              ("scale", "device", "points", "iters", "batch", "threads", "params")]
         res = subprocess.run(cmd, capture_output=True, text=True)
         if res.returncode != 0:
             print(f"{method:<11} failed: {res.stderr.strip().splitlines()[-1] if res.stderr else res.returncode}")

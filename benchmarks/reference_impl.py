@@ -9,6 +9,8 @@ benchmarks time against and the equivalence tests check against (same voxels, sa
 - ``CellAttention`` / ``AttentionFusion.forward``: 1x1 convs on padded (B, A, C, H, W) maps, every cell attended;
 - ``receive_bev``: each message densified to (C, ny, nx) and warped by ``grid_sample``;
 - ``ImageEncoder.forward``: the encoder on contiguous (NCHW) images.
+- ``HeteroAgentAttention.forward`` (V2X-ViT's HMSA): edge matrices on the sender side, every (i, j) product run
+  once per receiver type present and the rows of other types discarded.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ import bm2cp.models.lidar.pillars as pillars
 from bm2cp.models.camera.image_encoder import ImageEncoder, ImageFeatures
 from bm2cp.models.fusion.attention import AttentionFusion, CellAttention, channel_norm
 from bm2cp.models.fusion.collab import pad_agents
+from bm2cp.models.fusion.v2xvit import NUM_TYPES, HeteroAgentAttention, typed_linear
 from bm2cp.models.fusion.warp import warp_bev
 from bm2cp.data.voxelize import Voxels
 from bm2cp.geometry.boxes import limit_period
@@ -305,6 +308,28 @@ def image_encoder_forward(self, images: torch.Tensor) -> ImageFeatures:
     return ImageFeatures(depth_logits=self.depth_head(x), features=self.image_head(x))
 
 
+def hmsa_forward(self, x: torch.Tensor, keep: torch.Tensor, types: torch.Tensor) -> torch.Tensor:
+    b, l, h, w, _ = x.shape
+    flat, tflat = x.reshape(b * l, h, w, -1), types.reshape(-1)
+    q, k, v = (typed_linear(p, flat, tflat).view(b, l, h, w, self.heads, self.dim_head)
+               for p in (self.q, self.k, self.v))
+    key_bias = torch.zeros_like(keep, dtype=x.dtype).masked_fill(~keep, float("-inf"))
+    key_bias = key_bias.permute(0, 2, 3, 1)[:, None, :, :, None, :]
+    out = None
+    present = torch.unique(types).tolist()
+    for t in present:
+        edge = NUM_TYPES * t + types
+        kw = torch.einsum("bjmpq,bjhwmq->bjhwmp", self.w_att[edge], k)
+        logits = torch.stack([(q * kw[:, j:j + 1]).sum(-1) for j in range(l)], dim=-1)
+        att = torch.softmax(logits / math.sqrt(self.dim_head) + key_bias, dim=-1)
+        msg = torch.einsum("bjhwmp,bjmpc->bjhwmc", v, self.w_msg[edge])
+        o = sum(att[..., j:j + 1] * msg[:, j:j + 1] for j in range(l))
+        rows = (types == t)[:, :, None, None, None, None]
+        out = o if len(present) == 1 else torch.where(rows, o, o.new_zeros(()) if out is None else out)
+    out = typed_linear(self.out, out.reshape(b * l, h, w, -1), tflat)
+    return self.drop(out).view(b, l, h, w, -1)
+
+
 #: (owner, attribute, reference) of every patched implementation.
 _PATCHES = (
     (pillars, "voxelize", voxelize),
@@ -316,6 +341,7 @@ _PATCHES = (
     (AttentionFusion, "forward", attention_fusion_forward),
     (detector, "receive_bev", receive_bev),
     (ImageEncoder, "forward", image_encoder_forward),
+    (HeteroAgentAttention, "forward", hmsa_forward),
 )
 
 

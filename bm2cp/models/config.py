@@ -99,7 +99,11 @@ class CommConfig:
 @dataclass(kw_only=True)
 class V2VNetConfig:
     """V2VNet's GNN (:mod:`bm2cp.models.fusion.v2vnet`): ``rounds`` K of message passing (OpenCOOD
-    ``num_iteration``: 2), ``kernel`` of the message conv and of the ConvGRU convs (OpenCOOD: 3)."""
+    ``num_iteration``: 2), ``kernel`` of the message conv and of the ConvGRU convs (OpenCOOD: 3).
+
+    lite: ``rounds`` 1 (pointpillars_lite.yaml), the CPU cost: a lite train step (batch 2 x 3 agents, 1 thread,
+    benchmarks/bench_detector.py) of 12.0 s at K = 2 against attention's 1.7 s, 3.6 s at K = 1 (attention 2.0 s);
+    one round still carries every agent's message to the ego (the graph is complete), through the ConvGRU."""
 
     rounds: int = 2
     kernel: int = 3
@@ -113,7 +117,11 @@ class V2VNetConfig:
 class CoBEVTConfig:
     """CoBEVT's fused axial attention (:mod:`bm2cp.models.fusion.cobevt`; OpenCOOD ``point_pillar_cobevt.yaml``):
     ``depth`` blocks, ``window`` P, ``dim_head`` channels per head (heads = channels / dim_head), ``ffn_ratio``
-    FFN width / channels (the field: 256 / 256), ``dropout``, ``max_agents`` L of the relative position table."""
+    FFN width / channels (the field: 256 / 256), ``dropout``, ``max_agents`` L of the relative position table.
+
+    lite: ``depth`` 1 (pointpillars_lite.yaml), the CPU cost: a lite train step (batch 2 x 3 agents, 1 thread,
+    benchmarks/bench_detector.py) of 10.0 s at depth 3 against attention's 1.7 s, 4.0 s at depth 1 (attention
+    2.0 s); the one block keeps local window and global grid attention, so the whole map is still mixed."""
 
     depth: int = 3
     window: int = 4
@@ -192,7 +200,13 @@ class V2XViTConfig:
     """V2X-ViT (:mod:`bm2cp.models.fusion.v2xvit`; OpenCOOD ``point_pillar_v2xvit.yaml``): ``depth`` layers;
     HMSA ``heads`` x ``dim_head``; MSwin branches ``windows`` with ``window_heads`` x ``window_dim_heads``;
     ``ffn_ratio`` FFN width / channels (256 / 256); ``dropout``; ``dpe_ratio`` sinusoid steps per frame of
-    delay (OpenCOOD ``RTE_ratio``)."""
+    delay (OpenCOOD ``RTE_ratio``).
+
+    lite (pointpillars_lite.yaml), the CPU cost: ``depth`` 1, ``windows`` [4, 16] (the field's smallest and
+    largest), ``window_heads`` [3, 1] x ``window_dim_heads`` [16, 48] (48-channel branches); HMSA, multi-scale
+    windows with split attention and the DPE all kept. A lite train step (batch 2 x 3 agents, 1 thread,
+    benchmarks/bench_detector.py) of 22.9 s at the field's 3 layers x [4, 8, 16] x 96 channels against
+    attention's 1.7 s, LITE_V2XVIT_STEP."""
 
     depth: int = 3
     heads: int = 8

@@ -267,3 +267,39 @@ def test_modal_settings_are_checked():
     for bad in ({"filter_threshold": 1.5}, {"token_grid": [0, 4]}, {"num_heads": 0}):
         with pytest.raises(ConfigError, match="modal"):
             bm2cp_config({"modal": bad})
+
+
+def test_filter_scores_only_lifted_camera_cells_with_the_same_output_and_gradients():
+    """Frustum-covered cells without any lifted feature are not scored; output and gradients do not change."""
+    grid = BEVGridSpec(pc_range=(0.0, 0.0, -3.0, 16.0, 8.0, 1.0), voxel_size=(1.0, 1.0, 4.0))  # 8 x 16 cells
+    g = torch.Generator().manual_seed(3)
+    occ_l = (torch.rand(2, 1, 8, 16, generator=g) < 0.3).float()
+    lifted = (torch.rand(2, 1, 8, 16, generator=g) < 0.3).float()
+    lidar = AgentFeatures(bev=torch.randn(2, 4, 8, 16, generator=g) * occ_l, grid=grid,
+                          valid=torch.ones(2, dtype=torch.bool), occupancy=occ_l)
+    cam_bev = (torch.randn(2, 4, 8, 16, generator=g) * lifted).requires_grad_(True)
+    camera = CameraFeatures(bev=cam_bev, grid=grid, valid=torch.ones(2, dtype=torch.bool),
+                            occupancy=torch.ones(2, 1, 8, 16))  # the frustum covers every cell
+    torch.manual_seed(0)
+    fusion = BM2CPModalFusion(channels=4, strategy="biased", num_heads=2, token_grid=(2, 4)).train()
+    seen = {}
+    forward = fusion.filter.forward
+
+    def spy(**kw):
+        seen["cells"] = kw["camera_only"]
+        return forward(**kw)
+
+    fusion.filter.forward = spy
+    out = fusion(lidar, camera).bev
+    grads = torch.autograd.grad(out.square().sum(), [cam_bev, *fusion.parameters()], allow_unused=True)
+    cam_only = (occ_l == 0)
+    assert torch.equal(seen["cells"], cam_only & (lifted > 0))
+    # reference: every camera-only cell scored
+    v_l, v_c = lidar.bev, cam_bev
+    _, mask = forward(lidar=v_l, lidar_occupied=occ_l > 0, camera=v_c, camera_only=cam_only)
+    hybrid = (~cam_only).float()
+    ref = hybrid * (v_l + fusion.hybrid(torch.relu(fusion.gate(v_l)) * v_c)) + cam_only.float() * mask * v_c
+    ref_grads = torch.autograd.grad(ref.square().sum(), [cam_bev, *fusion.parameters()], allow_unused=True)
+    assert torch.allclose(out, ref, atol=1e-6)
+    for a, b in zip(grads, ref_grads):
+        assert (a is None and b is None) or torch.allclose(a, b, atol=1e-6)

@@ -1,4 +1,5 @@
-"""Probes of a collaborative fusion inside a whole detector (used by the V2VNet and CoBEVT tests).
+"""Probes of a collaborative detector as a whole (used by the baselines' tests): ``fused_change`` for the fusion's
+warp, ``ap50`` and ``overfit`` for the overfit tests (AP@0.5 on a batch; Adam steps on that same batch).
 
 ``fused_change`` perturbs one collaborator's backbone map (its own frame) at one cell and returns how the fused
 ego map (the collaborative fusion's output) changes: a model that uses the collaborator, with the warp into
@@ -13,6 +14,7 @@ import math
 import torch
 
 from bm2cp.data.sample import Batch
+from bm2cp.eval.evaluator import DetectionEvaluator
 from bm2cp.geometry.poses import pose_from_xyz_yaw
 from bm2cp.models.parts import BEVGridSpec
 
@@ -36,6 +38,32 @@ def ego_cell_of_collaborator_cell(grid: BEVGridSpec, iy: int, ix: int) -> tuple[
     y = grid.pc_range[1] + (iy + 0.5) * grid.voxel_size[1]
     c, s = math.cos(YAW), math.sin(YAW)
     return cell_of(grid, c * x - s * y + SHIFT[0], s * x + c * y + SHIFT[1])
+
+
+def ap50(model, batch: Batch) -> float:
+    """AP@0.5 of ``model``'s detections (eval mode, no gradients) on ``batch``; leaves the model in train mode."""
+    model.eval()
+    with torch.no_grad():
+        dets = model.postprocess(model(batch), batch)
+    ev = DetectionEvaluator(iou_thresholds=(0.5,))
+    for d, gt in zip(dets, batch.gt_boxes):
+        ev.process(d.boxes.numpy(), d.scores.numpy(), gt.numpy())
+    model.train()
+    return ev.evaluate().ap[0.5]
+
+
+def overfit(model, batch: Batch, *, steps: int, lr: float) -> tuple[dict[str, float], dict[str, float]]:
+    """Train ``model`` on ``batch`` for ``steps`` Adam steps at ``lr``; returns the loss terms of the first and of
+    the last step (each measured before its update)."""
+    opt = torch.optim.Adam(model.parameters(), lr=lr)
+    first = None
+    for _ in range(steps):
+        loss = model.loss(model(batch), batch)
+        first = first if first is not None else loss.terms
+        opt.zero_grad()
+        loss.total.backward()
+        opt.step()
+    return first, loss.terms
 
 
 def fused_change(model, batch: Batch, *, row: int, cell: tuple[int, int], value: float = 5.0) -> torch.Tensor:

@@ -3,6 +3,7 @@ on the ground, several agents each seeing the scene from its own pose (used by t
 
 from __future__ import annotations
 
+import copy
 import math
 
 import numpy as np
@@ -19,6 +20,9 @@ TINY = {
     "pillars": {"channels": 16},
     "backbone": {"layers": [1, 1, 1], "filters": [16, 32, 64], "upsample_filters": [16, 16, 16]},
 }
+
+#: A smaller range (38.4 x 19.2 m, 48 x 24 cells) with the same thin layers, for the overfit tests.
+SMALL = {**copy.deepcopy(TINY), "grid": {"pc_range": [-19.2, -9.6, -3.0, 19.2, 9.6, 1.0]}}
 
 
 def random_boxes(rng: np.random.Generator, n: int, *, margin: float = 4.0, extent=(26.0, 12.0)) -> np.ndarray:
@@ -88,6 +92,22 @@ def make_batch(samples: list[tuple[list, torch.Tensor, torch.Tensor]]) -> Batch:
         has_camera=torch.zeros(len(points), dtype=torch.bool),
         gt_boxes=[s[2] for s in samples],
     )
+
+
+def overfit_frames(*, frames: int = 3, agents: int = 2, boxes: int = 3, extent=(15.0, 6.5), seed: int = 1) -> Batch:
+    """The overfit tests' batch: ``frames`` samples of ``agents`` agents around ``boxes`` cars in ``extent``."""
+    rng = np.random.default_rng(seed)
+    return make_batch([make_sample(rng, num_agents=agents, num_boxes=boxes, extent=extent) for _ in range(frames)])
+
+
+def fusion_inputs(record_len: list[int], *, channels: int = 6, height: int, width: int, seed: int = 0):
+    """Seeded fusion inputs: (A_tot, C, H, W) float64 maps, an (A_tot, 1, H, W) float64 {0, 1} mask (60 % ones)
+    and the (B,) record_len tensor."""
+    g = torch.Generator().manual_seed(seed)
+    a = int(sum(record_len))
+    x = torch.randn(a, channels, height, width, generator=g, dtype=torch.float64)
+    m = (torch.rand(a, 1, height, width, generator=g) > 0.4).double()
+    return x, m, torch.tensor(record_len)
 
 
 def add_front_cameras(batch: Batch, *, height: int = 32, width: int = 48, seed: int = 0) -> Batch:

@@ -14,9 +14,8 @@ from bm2cp.errors import ConfigError
 from bm2cp.models.fusion.cobevt import CoBEVTFusion, WindowAttention3D, merge, partition
 from bm2cp.models.zoo import build_model
 
-from collab_probe import cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change
-from models_synth import make_batch, make_sample
-from test_models_overfit import SMALL, _ap
+from collab_probe import ap50, cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change, overfit
+from models_synth import SMALL, make_batch, make_sample, overfit_frames
 
 #: SMALL (48 x 24 cells) with 24 channels, 3 heads of 8: keeps the attention tests fast.
 NARROW = copy.deepcopy(SMALL)
@@ -154,7 +153,8 @@ def test_collaborator_cells_land_on_the_ego_cells_in_view_only():
 
 def test_config_section_is_typed_and_strict():
     model = build_model("cobevt", {"scale": "lite"})
-    assert len(model.fusion.blocks) == 3 and model.fusion.blocks[0].local_attention.heads == 3  # 96 / 32
+    assert len(model.fusion.blocks) == 1 and model.fusion.blocks[0].local_attention.heads == 3  # 96 / 32
+    assert len(build_model("cobevt", {"scale": "full"}).fusion.blocks) == 3  # the field's depth
     assert model.fusion.blocks[0].local_attention.bias_table.shape == (9 * 7 * 7, 3)
     with pytest.raises(ConfigError, match="unknown key"):
         build_model("cobevt", {"fusion": {"cobevt": {"heads": 4}}})
@@ -164,21 +164,13 @@ def test_config_section_is_typed_and_strict():
 
 def test_overfits_synthetic_frames():
     torch.manual_seed(0)
-    rng = np.random.default_rng(1)
-    batch = make_batch([make_sample(rng, num_agents=2, num_boxes=3, extent=(15.0, 6.5)) for _ in range(3)])
+    batch = overfit_frames()
     # One block (window + grid attention) without dropout: the same parts at a third of the cost.
     model = build_model("cobevt", {**NARROW, "fusion": {"cobevt": {"dim_head": 8, "depth": 1, "dropout": 0.0}}})
-    assert _ap(model, batch) == 0.0
-    opt = torch.optim.Adam(model.parameters(), lr=5e-3)
-    first = None
-    for _ in range(70):
-        loss = model.loss(model(batch), batch)
-        first = first if first is not None else loss.total.item()
-        opt.zero_grad()
-        loss.total.backward()
-        opt.step()
-    assert loss.total.item() < 0.1 * first
-    assert _ap(model, batch) > 0.75
+    assert ap50(model, batch) == 0.0
+    first, last = overfit(model, batch, steps=70, lr=5e-3)
+    assert last["total"] < 0.1 * first["total"]
+    assert ap50(model, batch) > 0.75
 
 
 @pytest.mark.parametrize("name", ["lite-cobevt", "full-cobevt-opv2v", "full-cobevt-dair"])

@@ -18,8 +18,8 @@ from bm2cp.models.distill import TEACHER_KEY, DistillationLoss, cell_kl, clean_t
 from bm2cp.models.fusion.disconet import DiscoFusion
 from bm2cp.models.zoo import build_model
 
-from models_synth import TINY, make_batch, make_sample
-from test_models_overfit import SMALL, _ap
+from collab_probe import ap50, overfit
+from models_synth import SMALL, TINY, fusion_inputs, make_batch, make_sample, overfit_frames
 
 NO_TEACHER = {"distill": {"weight": 0.0}}
 
@@ -38,14 +38,6 @@ def reference(f: DiscoFusion, features: torch.Tensor, mask: torch.Tensor, record
     return torch.stack(outs)
 
 
-def _inputs(record_len, c=6, h=5, w=7, seed=0):
-    g = torch.Generator().manual_seed(seed)
-    a = int(sum(record_len))
-    x = torch.randn(a, c, h, w, generator=g, dtype=torch.float64)
-    m = (torch.rand(a, 1, h, w, generator=g) > 0.4).double()
-    return x, m, torch.tensor(record_len)
-
-
 def _fusion(c=6) -> DiscoFusion:
     torch.manual_seed(0)
     f = DiscoFusion(channels=c, hidden=[8, 4]).double().eval()  # eval: BatchNorm with running statistics
@@ -58,7 +50,7 @@ def _fusion(c=6) -> DiscoFusion:
 
 def test_matches_per_sample_reference():
     f = _fusion()
-    x, m, rl = _inputs([3, 1, 2])
+    x, m, rl = fusion_inputs([3, 1, 2], height=5, width=7)
     with torch.no_grad():
         out = f(x, m, rl)
         assert torch.allclose(out, reference(f, x, m, rl), atol=1e-12)
@@ -70,10 +62,10 @@ def test_matches_per_sample_reference():
 
 def test_padded_and_absent_agents_are_masked():
     f = _fusion()
-    x, m, _ = _inputs([2])
+    x, m, _ = fusion_inputs([2], height=5, width=7)
     with torch.no_grad():
         alone = f(x, m, torch.tensor([2]))
-        g, gm, _ = _inputs([5], seed=1)
+        g, gm, _ = fusion_inputs([5], height=5, width=7, seed=1)
         batched, = f(torch.cat([x, 1e3 * g]), torch.cat([m, gm]), torch.tensor([2, 5]))[:1]
         assert torch.allclose(batched, alone[0], atol=1e-12)
         weights, _ = f.edge_weights(torch.cat([x, g]), torch.cat([m, gm]), torch.tensor([2, 5]))
@@ -228,20 +220,12 @@ def test_config_is_typed_and_strict():
 
 def test_overfits_synthetic_frames():
     torch.manual_seed(0)
-    rng = np.random.default_rng(1)
-    batch = make_batch([make_sample(rng, num_agents=2, num_boxes=3, extent=(15.0, 6.5)) for _ in range(3)])
+    batch = overfit_frames()
     model, _ = _student(SMALL)
-    assert _ap(model, batch) == 0.0
-    opt = torch.optim.Adam(model.parameters(), lr=5e-3)
-    first = None
-    for _ in range(70):
-        loss = model.loss(model(batch), batch)
-        first = first if first is not None else loss.terms
-        opt.zero_grad()
-        loss.total.backward()
-        opt.step()
-    assert loss.terms["total"] < 0.1 * first["total"] and loss.terms["distill"] < 0.2 * first["distill"]
-    assert _ap(model, batch) > 0.75
+    assert ap50(model, batch) == 0.0
+    first, last = overfit(model, batch, steps=70, lr=5e-3)
+    assert last["total"] < 0.1 * first["total"] and last["distill"] < 0.2 * first["distill"]
+    assert ap50(model, batch) > 0.75
 
 
 @pytest.mark.parametrize("name", ["lite-disconet", "full-disconet-opv2v", "full-disconet-dair"])

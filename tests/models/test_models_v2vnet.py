@@ -14,9 +14,8 @@ from bm2cp.errors import ConfigError
 from bm2cp.models.fusion.v2vnet import V2VNetFusion
 from bm2cp.models.zoo import build_model
 
-from collab_probe import cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change
-from models_synth import TINY, make_batch, make_sample
-from test_models_overfit import SMALL, _ap
+from collab_probe import ap50, cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change, overfit
+from models_synth import SMALL, TINY, fusion_inputs, make_batch, make_sample, overfit_frames
 
 #: SMALL (48 x 24 cells) with 24 channels: the GRU's convolutions dominate the cost, 4x less than at 48.
 NARROW = copy.deepcopy(SMALL)
@@ -46,19 +45,11 @@ def reference(f: V2VNetFusion, features: torch.Tensor, mask: torch.Tensor, recor
     return torch.stack(outs)
 
 
-def _inputs(record_len, c=6, h=7, w=9, seed=0):
-    g = torch.Generator().manual_seed(seed)
-    a = int(sum(record_len))
-    x = torch.randn(a, c, h, w, generator=g, dtype=torch.float64)
-    m = (torch.rand(a, 1, h, w, generator=g) > 0.4).double()
-    return x, m, torch.tensor(record_len)
-
-
 @pytest.mark.parametrize("rounds", [1, 2, 3])
 def test_matches_pairwise_reference(rounds):
     torch.manual_seed(0)
     f = V2VNetFusion(channels=6, rounds=rounds).double()
-    x, m, rl = _inputs([3, 1, 2])
+    x, m, rl = fusion_inputs([3, 1, 2], height=7, width=9)
     with torch.no_grad():
         assert torch.allclose(f(x, m, rl), reference(f, x, m, rl), atol=1e-10)
 
@@ -66,10 +57,10 @@ def test_matches_pairwise_reference(rounds):
 def test_other_samples_and_agents_without_data_change_nothing():
     torch.manual_seed(0)
     f = V2VNetFusion(channels=6).double()
-    x, m, _ = _inputs([2])
+    x, m, _ = fusion_inputs([2], height=7, width=9)
     with torch.no_grad():
         alone = f(x, m, torch.tensor([2]))
-        g, gm, _ = _inputs([5], seed=1)
+        g, gm, _ = fusion_inputs([5], height=7, width=9, seed=1)
         batched = f(torch.cat([x, 1e3 * g]), torch.cat([m, gm]), torch.tensor([2, 5]))
         assert torch.allclose(batched[0], alone[0], atol=1e-10)
         # A collaborator that sent nothing (mask 0 everywhere) with garbage features is ignored.
@@ -131,20 +122,12 @@ def test_config_section_is_typed_and_strict():
 
 def test_overfits_synthetic_frames():
     torch.manual_seed(0)
-    rng = np.random.default_rng(1)
-    batch = make_batch([make_sample(rng, num_agents=2, num_boxes=3, extent=(15.0, 6.5)) for _ in range(3)])
+    batch = overfit_frames()
     model = build_model("v2vnet", NARROW)
-    assert _ap(model, batch) == 0.0
-    opt = torch.optim.Adam(model.parameters(), lr=5e-3)
-    first = None
-    for _ in range(70):
-        loss = model.loss(model(batch), batch)
-        first = first if first is not None else loss.total.item()
-        opt.zero_grad()
-        loss.total.backward()
-        opt.step()
-    assert loss.total.item() < 0.1 * first
-    assert _ap(model, batch) > 0.75
+    assert ap50(model, batch) == 0.0
+    first, last = overfit(model, batch, steps=70, lr=5e-3)
+    assert last["total"] < 0.1 * first["total"]
+    assert ap50(model, batch) > 0.75
 
 
 @pytest.mark.parametrize("name", ["lite-v2vnet", "full-v2vnet-opv2v", "full-v2vnet-dair"])
@@ -154,6 +137,7 @@ def test_packaged_experiments_build(name):
 
     cfg = load_experiment(resolve_config(name))
     model = build_model(cfg.model.name, cfg.model.params)
-    assert isinstance(model.fusion, V2VNetFusion) and model.fusion.rounds == 2
+    # lite: K = 1 (pointpillars_lite.yaml, the CPU cost); full: the field's K = 2
+    assert isinstance(model.fusion, V2VNetFusion) and model.fusion.rounds == (1 if name.startswith("lite") else 2)
     baseline = load_experiment(resolve_config(name.replace("v2vnet", "attention")))
     assert cfg.optim == baseline.optim and cfg.data == baseline.data

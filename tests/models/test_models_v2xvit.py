@@ -17,9 +17,8 @@ from bm2cp.models.fusion.v2xvit import (HeteroAgentAttention, MultiScaleWindowAt
 from bm2cp.models.parts import AgentContext
 from bm2cp.models.zoo import build_model
 
-from collab_probe import cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change
-from models_synth import make_batch, make_sample
-from test_models_overfit import SMALL, _ap
+from collab_probe import ap50, cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change, overfit
+from models_synth import SMALL, make_batch, make_sample, overfit_frames
 
 #: SMALL (48 x 24 cells) with 24 channels and a narrow V2X-ViT: keeps the model tests fast.
 NARROW = copy.deepcopy(SMALL)
@@ -236,33 +235,27 @@ def test_collaborator_cells_land_on_the_ego_cells():
 def test_config_section_is_typed_and_strict():
     model = build_model("v2xvit", {"scale": "lite"})
     layer = model.fusion.layers[0]
-    assert len(model.fusion.layers) == 3 and layer.agents.heads * layer.agents.dim_head == 96
-    assert [b.window for b in layer.windows.branches] == [4, 8, 16]
-    assert [b.heads * b.dim_head for b in layer.windows.branches] == [96, 96, 96]
+    assert len(model.fusion.layers) == 1 and layer.agents.heads * layer.agents.dim_head == 96
+    assert [b.window for b in layer.windows.branches] == [4, 16]  # lite: the CPU cost (pointpillars_lite.yaml)
+    assert [b.heads * b.dim_head for b in layer.windows.branches] == [96, 96]
+    full = build_model("v2xvit", {"scale": "full"}).fusion
+    assert len(full.layers) == 3 and [b.window for b in full.layers[0].windows.branches] == [4, 8, 16]
     with pytest.raises(ConfigError, match="unknown key"):
         build_model("v2xvit", {"fusion": {"v2xvit": {"window": 4}}})
     with pytest.raises(ConfigError, match="equal"):
-        build_model("v2xvit", {"fusion": {"v2xvit": {"windows": [4, 8]}}})
+        build_model("v2xvit", {"fusion": {"v2xvit": {"windows": [4, 8, 16]}}})
 
 
 def test_overfits_synthetic_frames():
     torch.manual_seed(0)
-    rng = np.random.default_rng(1)
-    batch = make_batch([make_sample(rng, num_agents=2, num_boxes=3, extent=(15.0, 6.5)) for _ in range(3)])
+    batch = overfit_frames()
     batch.is_infrastructure[1::2] = True
     batch.time_delay[1::2] = 1
     model = build_model("v2xvit", copy.deepcopy(NARROW))
-    assert _ap(model, batch) == 0.0
-    opt = torch.optim.Adam(model.parameters(), lr=5e-3)
-    first = None
-    for _ in range(55):
-        loss = model.loss(model(batch), batch)
-        first = first if first is not None else loss.total.item()
-        opt.zero_grad()
-        loss.total.backward()
-        opt.step()
-    assert loss.total.item() < 0.1 * first
-    assert _ap(model, batch) > 0.75
+    assert ap50(model, batch) == 0.0
+    first, last = overfit(model, batch, steps=55, lr=5e-3)
+    assert last["total"] < 0.1 * first["total"]
+    assert ap50(model, batch) > 0.75
 
 
 @pytest.mark.parametrize("name", ["lite-v2xvit", "full-v2xvit-opv2v", "full-v2xvit-dair"])

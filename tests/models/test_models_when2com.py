@@ -17,9 +17,8 @@ from bm2cp.models.fusion.when2com import When2comFusion
 from bm2cp.models.parts import AgentContext, AgentFeatures, BEVGridSpec
 from bm2cp.models.zoo import build_model
 
-from collab_probe import cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change
-from models_synth import make_batch, make_sample
-from test_models_overfit import SMALL, _ap
+from collab_probe import ap50, cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change, overfit
+from models_synth import SMALL, make_batch, make_sample, overfit_frames
 
 GRID = BEVGridSpec(pc_range=(-6.4, -3.2, -3.0, 6.4, 3.2, 1.0), voxel_size=(0.8, 0.8, 4.0))  # 16 x 8 cells
 SMALL_W2C = {**SMALL, "fusion": {"when2com": {"encoder_channels": [16, 8], "encoder_strides": [2, 2],
@@ -168,20 +167,12 @@ def test_config_section_is_typed_and_strict():
 
 def test_overfits_synthetic_frames():
     torch.manual_seed(0)
-    rng = np.random.default_rng(1)
-    batch = make_batch([make_sample(rng, num_agents=2, num_boxes=3, extent=(15.0, 6.5)) for _ in range(3)])
+    batch = overfit_frames()
     model = build_model("when2com", copy.deepcopy(SMALL_W2C))
-    assert _ap(model, batch) == 0.0
-    opt = torch.optim.Adam(model.parameters(), lr=5e-3)
-    first = None
-    for _ in range(80):
-        loss = model.loss(model(batch), batch)
-        first = first if first is not None else loss.total.item()
-        opt.zero_grad()
-        loss.total.backward()
-        opt.step()
-    assert loss.total.item() < 0.1 * first
-    assert _ap(model, batch) > 0.75
+    assert ap50(model, batch) == 0.0
+    first, last = overfit(model, batch, steps=80, lr=5e-3)
+    assert last["total"] < 0.1 * first["total"]
+    assert ap50(model, batch) > 0.75
 
 
 @pytest.mark.parametrize("name", ["lite-when2com", "full-when2com-opv2v", "full-when2com-dair"])

@@ -48,23 +48,23 @@ fusion:
     encoder_channels: [64, 32, 32, 16, 16]   # the field's [512, 256, 256, 256, 256] ...
     encoder_strides: [1, 1, 2, 2, 2]         # ... at strides [1, 1, 2, 1, 2]: 16 x 8 x 16 = 2048 inputs per MLP
     prune_threshold: 0.2        # test-time link pruning (the original's activated_select)
-  v2xvit:              # V2X-ViT (OpenCOOD point_pillar_v2xvit.yaml), 96 channels
-    depth: 3
+  v2xvit:              # V2X-ViT (OpenCOOD point_pillar_v2xvit.yaml), 96 channels, cut to CPU cost (bench_detector)
+    depth: 1                    # the field's 3 layers, cut to CPU cost; one layer keeps HMSA + MSwin + FFN
     heads: 3                    # HMSA 3 x 32 (the field's 8 x 32 at 256 channels)
     dim_head: 32
-    windows: [4, 8, 16]         # 0.8 m cells as the full scale; 64 x 128 is divisible by 16
-    window_heads: [6, 3, 2]     # heads x size = 96 per branch (the field's 16 x 16, 8 x 32, 4 x 64 = 256)
-    window_dim_heads: [16, 32, 48]
+    windows: [4, 16]            # the field's smallest and largest of [4, 8, 16] (3.2 m and 12.8 m); 64 x 128 divides
+    window_heads: [3, 1]        # heads x size = 48 per branch, half the map's 96 channels (the field's 16 x 16 and
+    window_dim_heads: [16, 48]  # 4 x 64 = 256, full width): the branch head sizes kept, half the heads
     ffn_ratio: 1.0
     dropout: 0.3
     dpe_ratio: 2.0              # sinusoid steps per frame of delay (OpenCOOD RTE_ratio)
   disconet:            # DiscoNet edge network 2C -> hidden -> 1 (1x1 convs)
     hidden: [48, 12, 3]   # the field's 128, 32, 8 x 96 / 256 channels
   v2vnet:              # V2VNet GNN (OpenCOOD point_pillar_v2vnet.yaml)
-    rounds: 2
+    rounds: 1          # the field's K = 2, cut to CPU cost: each agent still hears every other (all-to-all graph)
     kernel: 3
   cobevt:              # CoBEVT fused axial attention (OpenCOOD point_pillar_cobevt.yaml)
-    depth: 3
+    depth: 1           # the field's 3 blocks, cut to CPU cost: 1 block of window + grid attention (whole map)
     window: 4          # P: H and W are zero-padded to multiples of P
     dim_head: 32       # heads = channels / 32: 3 at the lite 96 channels
     ffn_ratio: 1.0

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import torch
 
-from bm2cp.models.comm.message import Message, pack_bev
+from bm2cp.models.comm.message import pack_collaborators
 from bm2cp.models.parts import AgentFeatures, CommOutput, Communication, sample_offsets
 
 
@@ -29,15 +29,5 @@ class DenseCommunication(Communication):
         is_ego[offsets] = True
         sends = (features.valid | is_ego).to(features.bev.dtype)
         mask = sends.view(a, 1, 1, 1).expand(a, 1, ny, nx).contiguous()
-        valid = features.valid.tolist()
-        messages: list[list[Message]] = []
-        for start, n in zip(offsets, record_len.tolist()):
-            messages.append(
-                [
-                    pack_bev(sender=j, receiver=0, features=features.bev[start + j], mask=None,
-                             transform=to_ego[start + j].float())
-                    for j in range(1, int(n))
-                    if valid[start + j]
-                ]
-            )
+        messages = pack_collaborators(bev=features.bev, to_ego=to_ego, record_len=record_len, sends=features.valid)
         return CommOutput(mask=mask, messages=messages)

@@ -122,6 +122,55 @@ def pack_bev(
     )
 
 
+def pack_to_ego(
+    *,
+    bev: torch.Tensor,
+    to_ego: torch.Tensor,
+    start: int,
+    senders: Sequence[int],
+    masks: torch.Tensor | None = None,
+) -> list[Message]:
+    """The bev messages to the ego of one sample, one per sender, in the order of ``senders``.
+
+    Args:
+        bev: (A_tot, C, ny, nx) every agent's map (own frames).
+        to_ego: (A_tot, 4, 4) agent -> its sample's ego transforms; each message carries its row as float32.
+        start: the A_tot row of the sample's ego; a sender's index in its sample is ``row - start``.
+        senders: the A_tot rows that send.
+        masks: (A_tot, 1, ny, nx) cells each agent sends (see :func:`pack_bev`); None sends whole maps.
+    """
+    return [
+        pack_bev(sender=row - start, receiver=0, features=bev[row], mask=None if masks is None else masks[row],
+                 transform=to_ego[row].float())
+        for row in senders
+    ]
+
+
+def pack_collaborators(
+    *,
+    bev: torch.Tensor,
+    to_ego: torch.Tensor,
+    record_len: torch.Tensor,
+    sends: torch.Tensor | None,
+    masks: torch.Tensor | None = None,
+) -> list[list[Message]]:
+    """Per sample, the bev messages of its collaborators (agents 1..n-1, in order) to its ego.
+
+    Args:
+        bev, to_ego, masks: as :func:`pack_to_ego` (``masks`` None: dense messages).
+        record_len: (B,) agents per sample.
+        sends: (A_tot,) bool, the agents that send (an ego row is ignored); None: every collaborator.
+    """
+    flags = None if sends is None else sends.tolist()
+    messages: list[list[Message]] = []
+    start = 0
+    for n in record_len.tolist():
+        rows = [row for row in range(start + 1, start + int(n)) if flags is None or flags[row]]
+        messages.append(pack_to_ego(bev=bev, to_ego=to_ego, start=start, senders=rows, masks=masks))
+        start += int(n)
+    return messages
+
+
 def total_elements(messages: Sequence[Message]) -> int:
     """Total transmitted numbers (values + indices) of some messages."""
     return sum(m.num_elements for m in messages)

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import torch
 
-from bm2cp.models.comm.message import Message, pack_bev
+from bm2cp.models.comm.message import pack_collaborators
 from bm2cp.models.parts import AgentFeatures, CommOutput, Communication, sample_offsets
 
 
@@ -34,15 +34,5 @@ class OccupiedCommunication(Communication):
         mask = (features.occupancy > 0).to(bev.dtype) * valid.to(bev.dtype).view(-1, 1, 1, 1)
         offsets = sample_offsets(record_len)
         mask[offsets] = 1.0
-        flags = valid.tolist()
-        messages: list[list[Message]] = []
-        for start, n in zip(offsets, record_len.tolist()):
-            messages.append(
-                [
-                    pack_bev(sender=j, receiver=0, features=bev[start + j], mask=mask[start + j],
-                             transform=to_ego[start + j].float())
-                    for j in range(1, int(n))
-                    if flags[start + j]
-                ]
-            )
+        messages = pack_collaborators(bev=bev, to_ego=to_ego, record_len=record_len, sends=valid, masks=mask)
         return CommOutput(mask=mask, messages=messages)

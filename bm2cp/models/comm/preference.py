@@ -21,7 +21,7 @@ from __future__ import annotations
 import torch
 
 from bm2cp.models.comm.importance import ImportanceHead
-from bm2cp.models.comm.message import pack_bev
+from bm2cp.models.comm.message import pack_collaborators
 from bm2cp.models.parts import AgentFeatures, CellModality, CommOutput, Communication, sample_offsets
 
 
@@ -94,13 +94,6 @@ class PreferenceCommunication(Communication):
         mask = (confidence.detach() > thresholds) & features.valid.view(-1, 1, 1, 1)
         egos = sample_offsets(record_len)
         mask[egos] = True
-        messages = []
-        counts = [int(n) for n in record_len.tolist()]
-        for start, n in zip(egos, counts):
-            messages.append(
-                [
-                    pack_bev(sender=j - start, receiver=0, features=bev[j], mask=mask[j], transform=to_ego[j])
-                    for j in range(start + 1, start + n)
-                ]
-            )
+        # Every collaborator packs its masked cells: an invalid one's mask is empty, so it sends an empty message.
+        messages = pack_collaborators(bev=bev, to_ego=to_ego, record_len=record_len, sends=None, masks=mask)
         return CommOutput(mask=mask.to(bev.dtype), messages=messages, importance=logits)

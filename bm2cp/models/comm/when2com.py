@@ -32,7 +32,7 @@ from typing import Sequence
 import torch
 from torch import nn
 
-from bm2cp.models.comm.message import Message, pack_bev
+from bm2cp.models.comm.message import Message, pack_to_ego
 from bm2cp.models.parts import AgentFeatures, CommOutput, Communication, sample_offsets
 
 
@@ -125,10 +125,8 @@ class When2comCommunication(Communication):
             weights = weights.index_copy(0, torch.tensor(rows, device=bev.device), att)
             mask[start] = 1.0
             kept = att.detach().tolist()
-            for row, weight in zip(rows[1:], kept[1:]):
-                if self.training or weight > 0:
-                    sent.append(pack_bev(sender=row - start, receiver=0, features=bev[row], mask=None,
-                                         transform=to_ego[row].float()))
-                    mask[row] = 1.0
+            senders = [row for row, weight in zip(rows[1:], kept[1:]) if self.training or weight > 0]
+            sent += pack_to_ego(bev=bev, to_ego=to_ego, start=start, senders=senders)
+            mask[senders] = 1.0
             messages.append(sent)
         return CommOutput(mask=mask, messages=messages, agent_weights=weights)

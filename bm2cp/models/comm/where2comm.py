@@ -16,7 +16,7 @@ from __future__ import annotations
 import torch
 import torch.nn.functional as F
 
-from bm2cp.models.comm.message import Message, pack_bev
+from bm2cp.models.comm.message import pack_collaborators
 from bm2cp.models.parts import AgentFeatures, CommOutput, Communication, sample_offsets
 
 
@@ -76,17 +76,8 @@ class Where2commCommunication(Communication):
         sel = self.selection(confidence) * features.valid.to(confidence.dtype).view(-1, 1, 1, 1)
         offsets = sample_offsets(record_len)
         sel[offsets] = 1.0
-        messages: list[list[Message]] = []
-        valid = features.valid.tolist()
-        for start, n in zip(offsets, record_len.tolist()):
-            messages.append(
-                [
-                    pack_bev(sender=j, receiver=0, features=features.bev[start + j], mask=sel[start + j],
-                             transform=to_ego[start + j].float())
-                    for j in range(1, int(n))
-                    if valid[start + j]
-                ]
-            )
+        messages = pack_collaborators(bev=features.bev, to_ego=to_ego, record_len=record_len, sends=features.valid,
+                                      masks=sel)
         return CommOutput(mask=sel, messages=messages)
 
 

@@ -115,7 +115,11 @@ class BM2CPModalFusion(ModalFusion):
         lidar_only = cat == int(CellModality.LIDAR)
         if self.strategy == "biased":
             fused_h = v_l + self.hybrid(torch.relu(self.gate(v_l)) * v_c)
-            _, mask = self.filter(lidar=v_l, lidar_occupied=occ_l, camera=v_c, camera_only=cam_only)
+            # Only camera-only cells that hold a camera feature are filtered: the frustum covers many cells no
+            # lifted pixel reaches (zero features, about 90 % of them at lite), where any weight gives the
+            # same 0 and the same (zero) gradient, and the filter's cost is linear in the cells it scores.
+            lifted = cam_only & (v_c != 0).any(dim=1, keepdim=True)
+            _, mask = self.filter(lidar=v_l, lidar_occupied=occ_l, camera=v_c, camera_only=lifted)
             fused_c = mask * v_c
         else:
             fused_h = v_l + self.hybrid(v_c)

@@ -95,19 +95,35 @@ class HeteroAgentAttention(nn.Module):
                    for p in (self.q, self.k, self.v))
         key_bias = torch.zeros_like(keep, dtype=x.dtype).masked_fill(~keep, float("-inf"))
         key_bias = key_bias.permute(0, 2, 3, 1)[:, None, :, :, None, :]  # (B, 1, H, W, 1, L_j)
-        out = None
+        # The edge matrices act on the receiver side, per sender type s present:
+        #   Q_i W^ATT_e K_j^T = (Q_i W^ATT_{2 tau_i + s}) K_j^T and
+        #   sum_j att_ij V_j W^MSG_e = sum_s (sum_{j: tau_j = s} att_ij V_j) W^MSG_{2 tau_i + s},
+        # so every (i, j) product runs once whatever the mix of types (per sender type, not per receiver type).
         # Sums over the few agents j run as a loop of broadcast products: 1.7x faster than einsum's batched
         # L x L matmuls on CPU at the lite size.
-        present = torch.unique(types).tolist()
-        for t in present:  # receiver type tau_i; edge e = 2 tau_i + tau_j
-            edge = NUM_TYPES * t + types  # (B, L_j)
-            kw = torch.einsum("bjmpq,bjhwmq->bjhwmp", self.w_att[edge], k)  # (W^ATT_e K_j^T)^T
-            logits = torch.stack([(q * kw[:, j:j + 1]).sum(-1) for j in range(l)], dim=-1)  # (B, L_i, H, W, m, L_j)
-            att = torch.softmax(logits / math.sqrt(self.dim_head) + key_bias, dim=-1)
-            msg = torch.einsum("bjhwmp,bjmpc->bjhwmc", v, self.w_msg[edge])  # V_j W^MSG_e
-            o = sum(att[..., j:j + 1] * msg[:, j:j + 1] for j in range(l))  # (B, L_i, H, W, m, d)
-            rows = (types == t)[:, :, None, None, None, None]
-            out = o if len(present) == 1 else torch.where(rows, o, o.new_zeros(()) if out is None else out)
+        senders = types.t().tolist()  # (L_j, B): the sender type of slot j in each sample
+        present = sorted({t for column in senders for t in column})
+        qw = {s: torch.einsum("bimpq,bihwmp->bihwmq", self.w_att[NUM_TYPES * types + s], q) for s in present}
+        logits = []
+        for j, column in enumerate(senders):
+            kj = k[:, j:j + 1]
+            if len(set(column)) == 1:  # slot j has one type across the batch (always in OPV2V and DAIR)
+                logits.append((qw[column[0]] * kj).sum(-1))
+            else:
+                of_type = (types[:, j] == present[-1])[:, None, None, None, None, None]
+                logits.append((torch.where(of_type, qw[present[-1]], qw[present[0]]) * kj).sum(-1))
+        att = torch.softmax(torch.stack(logits, dim=-1) / math.sqrt(self.dim_head) + key_bias, dim=-1)
+        agg = dict.fromkeys(present, None)  # s -> (B, L_i, H, W, m, d) sum of att_ij V_j over senders of type s
+        for j, column in enumerate(senders):
+            for s in present:
+                if s not in column:
+                    continue
+                weight = att[..., j:j + 1]
+                if len(set(column)) > 1:
+                    weight = weight * (types[:, j] == s).to(x.dtype)[:, None, None, None, None, None]
+                term = weight * v[:, j:j + 1]
+                agg[s] = term if agg[s] is None else agg[s] + term
+        out = sum(torch.einsum("bihwmp,bimpc->bihwmc", agg[s], self.w_msg[NUM_TYPES * types + s]) for s in present)
         out = typed_linear(self.out, out.reshape(b * l, h, w, -1), tflat)
         return self.drop(out).view(b, l, h, w, -1)
 
