@@ -1,9 +1,11 @@
 """The packaged lite weights (bm2cp/pretrained) load into the models the current code builds."""
 
+import argparse
 from pathlib import Path
 
 import pytest
 
+from bm2cp.commands.demo import add_arguments
 from bm2cp.engine.builders import build_model
 from bm2cp.engine.checkpoint import load_model_weights, read_model_metadata
 from bm2cp.engine.experiment import experiment_from_yaml
@@ -13,7 +15,10 @@ FILES = sorted(PRETRAINED.glob("lite-*.safetensors"))
 
 
 def test_the_demo_methods_are_packaged():
-    assert {f.stem for f in FILES} >= {"lite-no_fusion", "lite-attention", "lite-where2comm", "lite-bm2cp"}
+    parser = argparse.ArgumentParser()
+    add_arguments(parser)
+    defaults = parser.parse_args([]).pretrained.split(",")
+    assert {f.stem for f in FILES} >= {f"lite-{m}" for m in defaults} >= {"lite-no_fusion", "lite-bm2cp"}
 
 
 @pytest.mark.parametrize("path", FILES, ids=[f.stem for f in FILES])

@@ -33,9 +33,9 @@ HELP = "simulate a small dataset, check it, train and evaluate methods, write a 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", type=Path, default=Path("runs/demo"), help="output folder (default runs/demo)")
-    parser.add_argument("--pretrained", default="no_fusion,attention,where2comm,bm2cp",
+    parser.add_argument("--pretrained", default="no_fusion,bm2cp",
                         help="comma-separated methods whose packaged lite weights are evaluated "
-                        "(default no_fusion,attention,where2comm,bm2cp; empty: none)")
+                        "(default no_fusion,bm2cp; empty: none)")
     parser.add_argument("--methods", default="no_fusion,bm2cp",
                         help="comma-separated methods to train from scratch and evaluate (default no_fusion,bm2cp; "
                         "empty: none)")

@@ -102,8 +102,8 @@ class V2VNetConfig:
     ``num_iteration``: 2), ``kernel`` of the message conv and of the ConvGRU convs (OpenCOOD: 3).
 
     lite: ``rounds`` 1 (pointpillars_lite.yaml), the CPU cost: a lite train step (batch 2 x 3 agents, 1 thread,
-    benchmarks/bench_detector.py) of 12.0 s at K = 2 against attention's 1.7 s, 3.6 s at K = 1 (attention 2.0 s);
-    one round still carries every agent's message to the ego (the graph is complete), through the ConvGRU."""
+    benchmarks/bench_detector.py, 2 runs each): 7.8 - 12.0 s at K = 2, 3.6 - 3.7 s at K = 1 (1.6 - 1.8 x attention's
+    step of the same run); one round still carries every agent's message to the ego (the graph is complete), through the ConvGRU."""
 
     rounds: int = 2
     kernel: int = 3
@@ -120,8 +120,8 @@ class CoBEVTConfig:
     FFN width / channels (the field: 256 / 256), ``dropout``, ``max_agents`` L of the relative position table.
 
     lite: ``depth`` 1 (pointpillars_lite.yaml), the CPU cost: a lite train step (batch 2 x 3 agents, 1 thread,
-    benchmarks/bench_detector.py) of 10.0 s at depth 3 against attention's 1.7 s, 4.0 s at depth 1 (attention
-    2.0 s); the one block keeps local window and global grid attention, so the whole map is still mixed."""
+    benchmarks/bench_detector.py, 2 runs each): 9.7 - 10.0 s at depth 3, 3.8 - 4.0 s at depth 1 (1.7 - 2.0 x
+    attention's step of the same run); the one block keeps local window and global grid attention, so the whole map is still mixed."""
 
     depth: int = 3
     window: int = 4
@@ -205,8 +205,8 @@ class V2XViTConfig:
     lite (pointpillars_lite.yaml), the CPU cost: ``depth`` 1, ``windows`` [4, 16] (the field's smallest and
     largest), ``window_heads`` [3, 1] x ``window_dim_heads`` [16, 48] (48-channel branches); HMSA, multi-scale
     windows with split attention and the DPE all kept. A lite train step (batch 2 x 3 agents, 1 thread,
-    benchmarks/bench_detector.py) of 22.9 s at the field's 3 layers x [4, 8, 16] x 96 channels against
-    attention's 1.7 s, LITE_V2XVIT_STEP."""
+    benchmarks/bench_detector.py, 2 runs each): 14.9 - 22.9 s at the field's 3 layers x [4, 8, 16] x 96 channels,
+    4.7 - 4.8 s here (2.1 - 2.5 x attention's step of the same run)."""
 
     depth: int = 3
     heads: int = 8

@@ -237,7 +237,7 @@ def test_config_section_is_typed_and_strict():
     layer = model.fusion.layers[0]
     assert len(model.fusion.layers) == 1 and layer.agents.heads * layer.agents.dim_head == 96
     assert [b.window for b in layer.windows.branches] == [4, 16]  # lite: the CPU cost (pointpillars_lite.yaml)
-    assert [b.heads * b.dim_head for b in layer.windows.branches] == [96, 96]
+    assert [b.heads * b.dim_head for b in layer.windows.branches] == [48, 48]
     full = build_model("v2xvit", {"scale": "full"}).fusion
     assert len(full.layers) == 3 and [b.window for b in full.layers[0].windows.branches] == [4, 8, 16]
     with pytest.raises(ConfigError, match="unknown key"):

@@ -48,7 +48,8 @@ fusion:
     encoder_channels: [64, 32, 32, 16, 16]   # the field's [512, 256, 256, 256, 256] ...
     encoder_strides: [1, 1, 2, 2, 2]         # ... at strides [1, 1, 2, 1, 2]: 16 x 8 x 16 = 2048 inputs per MLP
     prune_threshold: 0.2        # test-time link pruning (the original's activated_select)
-  v2xvit:              # V2X-ViT (OpenCOOD point_pillar_v2xvit.yaml), 96 channels, cut to CPU cost (bench_detector)
+  v2xvit:              # V2X-ViT (OpenCOOD point_pillar_v2xvit.yaml), 96 channels, cut to CPU cost: lite train step
+                       # 4.7-4.8 s = 2.1-2.5x attention's (3 layers x [4, 8, 16] x 96: 14.9-22.9 s; bench_detector)
     depth: 1                    # the field's 3 layers, cut to CPU cost; one layer keeps HMSA + MSwin + FFN
     heads: 3                    # HMSA 3 x 32 (the field's 8 x 32 at 256 channels)
     dim_head: 32
@@ -61,10 +62,12 @@ fusion:
   disconet:            # DiscoNet edge network 2C -> hidden -> 1 (1x1 convs)
     hidden: [48, 12, 3]   # the field's 128, 32, 8 x 96 / 256 channels
   v2vnet:              # V2VNet GNN (OpenCOOD point_pillar_v2vnet.yaml)
-    rounds: 1          # the field's K = 2, cut to CPU cost: each agent still hears every other (all-to-all graph)
+    rounds: 1          # the field's K = 2, cut to CPU cost: each agent still hears every other (all-to-all graph);
+                       # lite train step 3.6-3.7 s = 1.6-1.8x attention's (K = 2: 7.8-12.0 s; bench_detector)
     kernel: 3
   cobevt:              # CoBEVT fused axial attention (OpenCOOD point_pillar_cobevt.yaml)
-    depth: 1           # the field's 3 blocks, cut to CPU cost: 1 block of window + grid attention (whole map)
+    depth: 1           # the field's 3 blocks, cut to CPU cost: 1 block of window + grid attention (whole map);
+                       # lite train step 3.8-4.0 s = 1.7-2.0x attention's (depth 3: 9.7-10.0 s; bench_detector)
     window: 4          # P: H and W are zero-padded to multiples of P
     dim_head: 32       # heads = channels / 32: 3 at the lite 96 channels
     ffn_ratio: 1.0
