@@ -119,13 +119,13 @@ def run(args: argparse.Namespace) -> int:
     lines = ["# bm2cp demo report", "",
              f"Data: `{data}` (opv2v-lite, scenarios {args.scenarios}, {args.frames} frames each); "
              "test split. Packaged weights: see bm2cp/pretrained/README.md.", "",
-             "| method | AP@0.3 | AP@0.5 | AP@0.7 | Comm log2 (paper) | bytes/frame (all messages) |",
+             "| method | AP@0.3 | AP@0.5 | AP@0.7 | Comm log2 L0 (paper) | bytes/frame (all messages) |",
              "|---|---|---|---|---|---|"]
     for method, res in rows:
         ap = res.get("ap", {})
         comm = res.get("communication", {})
         lines.append(f"| {method} | {_fmt(ap.get('0.3'))} | {_fmt(ap.get('0.5'))} | {_fmt(ap.get('0.7'))} | "
-                     f"{_fmt(comm.get('log2_value_elements'), 1.0)} | {_fmt(comm.get('mean_bytes'), 1.0, '.0f')} |")
+                     f"{_fmt(comm.get('log2_l0'), 1.0)} | {_fmt(comm.get('mean_bytes'), 1.0, '.0f')} |")
     report = out / "report.md"
     report.write_text("\n".join(lines) + "\n")
     print("\n" + "\n".join(lines))

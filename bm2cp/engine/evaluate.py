@@ -136,7 +136,8 @@ def evaluate_checkpoint(
         "checkpoint_step": int(metadata.get("step", 0)),
         "dataset": str(cfg.data.dataset_root.resolve()), "split": split, "collaboration": strategy,
         "noise_xy_std": coop.noise_xy_std, "noise_yaw_std_deg": coop.noise_yaw_std, "sensors": str(coop.sensor_setting),
-        "max_agents": coop.max_agents, "max_cameras": coop.max_cameras, "comm_range": coop.comm_range, "pose_correction": bool(req.pose_correction),
+        "max_agents": coop.max_agents, "max_cameras": coop.max_cameras, "comm_range": coop.comm_range,
+        "pose_correction": bool(req.pose_correction),
     }
     if req.pose_correction:
         setting["pose_boxes"] = req.pose_boxes
