@@ -64,7 +64,7 @@ def test_sweep_reuses_results_and_takes_overrides_after_values(tmp_path: Path) -
     cmd = [sys.executable, str(SWEEP), str(tmp_path / "run"), "--out", str(out), "--values", "0.01", "0.05",
            "0.1", "data.root=/nowhere"]
     text = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
-    assert "| 0.05 * | 60.00 | 50.20 | 20.00 | 18.00 | 300.0 |" in text
+    assert "| 0.05 * | 60.00 | 50.20 | 20.00 | 18.00 | n/a | 300.0 |" in text
     chosen = yaml.safe_load((out / "chosen.yaml").read_text())
     assert chosen["value"] == 0.05 and chosen["val_ap@0.5"] == 0.492
 
