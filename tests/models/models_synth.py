@@ -124,3 +124,15 @@ def add_front_cameras(batch: Batch, *, height: int = 32, width: int = 48, seed: 
                                 valid=torch.ones(a, 1, dtype=torch.bool))
     batch.has_camera = torch.ones(a, dtype=torch.bool)
     return batch
+
+
+def packaged_experiment(name: str, method: str):
+    """The packaged experiment ``name`` of ``method``, checked to share the attention experiment's schedule and
+    data (the baselines of one table train alike)."""
+    from bm2cp.commands.train import resolve_config
+    from bm2cp.engine.experiment import load_experiment
+
+    cfg = load_experiment(resolve_config(name))
+    baseline = load_experiment(resolve_config(name.replace(method, "attention")))
+    assert cfg.optim == baseline.optim and cfg.data == baseline.data
+    return cfg

@@ -15,7 +15,7 @@ from bm2cp.models.fusion.cobevt import CoBEVTFusion, WindowAttention3D, merge, p
 from bm2cp.models.zoo import build_model
 
 from collab_probe import ap50, cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change, overfit
-from models_synth import SMALL, make_batch, make_sample, overfit_frames
+from models_synth import SMALL, make_batch, make_sample, overfit_frames, packaged_experiment
 
 #: SMALL (48 x 24 cells) with 24 channels, 3 heads of 8: keeps the attention tests fast.
 NARROW = copy.deepcopy(SMALL)
@@ -175,12 +175,7 @@ def test_overfits_synthetic_frames():
 
 @pytest.mark.parametrize("name", ["lite-cobevt", "full-cobevt-opv2v", "full-cobevt-dair"])
 def test_packaged_experiments_build(name):
-    from bm2cp.commands.train import resolve_config
-    from bm2cp.engine.experiment import load_experiment
-
-    cfg = load_experiment(resolve_config(name))
+    cfg = packaged_experiment(name, "cobevt")
     model = build_model(cfg.model.name, cfg.model.params)
     assert isinstance(model.fusion, CoBEVTFusion)
     assert cfg.data.cooperative.max_agents <= model.fusion.blocks[0].local_attention.max_agents
-    baseline = load_experiment(resolve_config(name.replace("cobevt", "attention")))
-    assert cfg.optim == baseline.optim and cfg.data == baseline.data

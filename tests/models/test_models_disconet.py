@@ -19,7 +19,7 @@ from bm2cp.models.fusion.disconet import DiscoFusion
 from bm2cp.models.zoo import build_model
 
 from collab_probe import ap50, overfit
-from models_synth import SMALL, TINY, fusion_inputs, make_batch, make_sample, overfit_frames
+from models_synth import SMALL, TINY, fusion_inputs, make_batch, make_sample, overfit_frames, packaged_experiment
 
 NO_TEACHER = {"distill": {"weight": 0.0}}
 
@@ -233,13 +233,12 @@ def test_packaged_experiments_build(name):
     from bm2cp.commands.train import resolve_config
     from bm2cp.engine.experiment import load_experiment
 
-    cfg = load_experiment(resolve_config(name))
+    cfg = packaged_experiment(name, "disconet")
     model = build_model(cfg.model.name, cfg.model.params)
     assert isinstance(model.fusion, DiscoFusion) and isinstance(model.aux_loss, DistillationLoss)
     assert model.aux_loss.source == f"runs/{name.replace('disconet', 'early')}"  # stage one's default run folder
-    baseline = load_experiment(resolve_config(name.replace("disconet", "attention")))
     teacher = load_experiment(resolve_config(name.replace("disconet", "early")))
-    assert cfg.optim == baseline.optim == teacher.optim and cfg.data == baseline.data == teacher.data
+    assert cfg.optim == teacher.optim and cfg.data == teacher.data
     params = copy.deepcopy(cfg.model.params)
     del params["distill"]
     assert params == teacher.model.params  # the teacher's maps fit the student's

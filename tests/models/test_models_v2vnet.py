@@ -15,7 +15,7 @@ from bm2cp.models.fusion.v2vnet import V2VNetFusion
 from bm2cp.models.zoo import build_model
 
 from collab_probe import ap50, cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change, overfit
-from models_synth import SMALL, TINY, fusion_inputs, make_batch, make_sample, overfit_frames
+from models_synth import SMALL, TINY, fusion_inputs, make_batch, make_sample, overfit_frames, packaged_experiment
 
 #: SMALL (48 x 24 cells) with 24 channels: the GRU's convolutions dominate the cost, 4x less than at 48.
 NARROW = copy.deepcopy(SMALL)
@@ -132,12 +132,7 @@ def test_overfits_synthetic_frames():
 
 @pytest.mark.parametrize("name", ["lite-v2vnet", "full-v2vnet-opv2v", "full-v2vnet-dair"])
 def test_packaged_experiments_build(name):
-    from bm2cp.commands.train import resolve_config
-    from bm2cp.engine.experiment import load_experiment
-
-    cfg = load_experiment(resolve_config(name))
+    cfg = packaged_experiment(name, "v2vnet")
     model = build_model(cfg.model.name, cfg.model.params)
     # lite: K = 1 (pointpillars_lite.yaml, the CPU cost); full: the field's K = 2
     assert isinstance(model.fusion, V2VNetFusion) and model.fusion.rounds == (1 if name.startswith("lite") else 2)
-    baseline = load_experiment(resolve_config(name.replace("v2vnet", "attention")))
-    assert cfg.optim == baseline.optim and cfg.data == baseline.data

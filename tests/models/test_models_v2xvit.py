@@ -18,7 +18,7 @@ from bm2cp.models.parts import AgentContext
 from bm2cp.models.zoo import build_model
 
 from collab_probe import ap50, cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change, overfit
-from models_synth import SMALL, make_batch, make_sample, overfit_frames
+from models_synth import SMALL, make_batch, make_sample, overfit_frames, packaged_experiment
 
 #: SMALL (48 x 24 cells) with 24 channels and a narrow V2X-ViT: keeps the model tests fast.
 NARROW = copy.deepcopy(SMALL)
@@ -260,11 +260,6 @@ def test_overfits_synthetic_frames():
 
 @pytest.mark.parametrize("name", ["lite-v2xvit", "full-v2xvit-opv2v", "full-v2xvit-dair"])
 def test_packaged_experiments_build(name):
-    from bm2cp.commands.train import resolve_config
-    from bm2cp.engine.experiment import load_experiment
-
-    cfg = load_experiment(resolve_config(name))
+    cfg = packaged_experiment(name, "v2xvit")
     model = build_model(cfg.model.name, cfg.model.params)
     assert isinstance(model.fusion, V2XViTFusion)
-    baseline = load_experiment(resolve_config(name.replace("v2xvit", "attention")))
-    assert cfg.optim == baseline.optim and cfg.data == baseline.data

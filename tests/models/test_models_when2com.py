@@ -18,7 +18,7 @@ from bm2cp.models.parts import AgentContext, AgentFeatures, BEVGridSpec
 from bm2cp.models.zoo import build_model
 
 from collab_probe import ap50, cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change, overfit
-from models_synth import SMALL, make_batch, make_sample, overfit_frames
+from models_synth import SMALL, make_batch, make_sample, overfit_frames, packaged_experiment
 
 GRID = BEVGridSpec(pc_range=(-6.4, -3.2, -3.0, 6.4, 3.2, 1.0), voxel_size=(0.8, 0.8, 4.0))  # 16 x 8 cells
 SMALL_W2C = {**SMALL, "fusion": {"when2com": {"encoder_channels": [16, 8], "encoder_strides": [2, 2],
@@ -177,13 +177,8 @@ def test_overfits_synthetic_frames():
 
 @pytest.mark.parametrize("name", ["lite-when2com", "full-when2com-opv2v", "full-when2com-dair"])
 def test_packaged_experiments_build(name):
-    from bm2cp.commands.train import resolve_config
-    from bm2cp.engine.experiment import load_experiment
-
-    cfg = load_experiment(resolve_config(name))
+    cfg = packaged_experiment(name, "when2com")
     assert cfg.model.name == "when2com"
-    baseline = load_experiment(resolve_config(name.replace("when2com", "attention")))
-    assert cfg.optim == baseline.optim and cfg.data == baseline.data
     if name.startswith("lite"):  # the full models hold the field's 100 M+ weight MLPs: built on a GPU only
         model = build_model(cfg.model.name, cfg.model.params)
         assert isinstance(model.fusion, When2comFusion)
