@@ -2,61 +2,69 @@
 
 Only switches that need no new learned weights are allowed, since the checkpoint holds nothing for them:
 
-- ``no_fusion``: any model; only each sample's ego is encoded and detected (``share = "none"``), nothing is sent.
+- ``no_fusion``: any model; only each sample's ego is encoded and detected, nothing is sent.
 - ``late``: any model; every agent detects alone with the trained backbone and head, collaborators send
-  boxes, the ego merges them by NMS (``share = "boxes"``).
+  boxes, the ego merges them by NMS.
 - ``early``: LiDAR-only models; collaborators send raw points cropped to the ego range and the ego detects
-  on the merged cloud (``share = "points"``).
+  on the merged cloud.
 - ``max``: intermediate-fusion models; the trained collaborative fusion is replaced by F-Cooper's
   parameter-free element-wise max over agents (communication unchanged).
 
 Anything else (``concat``, ``attention``, ...) needs weights the checkpoint does not have and is refused with
-a :class:`~bm2cp.errors.ConfigError` saying so, unless it names the strategy the model already uses.
+a :class:`~bm2cp.errors.ConfigError` saying so, unless it names the fusion the model already uses.
 """
 
 from __future__ import annotations
 
+from typing import Callable
+
 from torch import nn
 
 from bm2cp.errors import ConfigError
+from bm2cp.models.collaboration import (
+    Collaboration, EarlyFusion, FeatureFusion, LateFusion, NoCollaboration,
+)
+from bm2cp.models.fusion.attention import AttentionFusion
+from bm2cp.models.fusion.collab import ConcatFusion, MaxFusion
 
-SWITCHES = ("no_fusion", "late", "early", "max")
-_SHARE_OF = {"no_fusion": "none", "late": "boxes", "early": "points"}
+_NEW: dict[str, Callable[[], Collaboration]] = {"no_fusion": NoCollaboration, "late": LateFusion,
+                                                "early": EarlyFusion}
+SWITCHES = (*_NEW, "max")
+# Intermediate fusions a name may keep (``--fusion attention`` on an attention model changes nothing).
+_TRAINED = {"max": MaxFusion, "concat": ConcatFusion, "attention": AttentionFusion}
 
 
 def current_strategy(model: nn.Module) -> str:
     """A short name of how a detector collaborates (for messages and result files)."""
-    share = getattr(model, "share", None)
-    if share == "features":
-        return f"features/{type(getattr(model, 'fusion', None)).__name__}"
-    return {"none": "no_fusion", "boxes": "late", "points": "early"}.get(str(share), str(share))
+    collaboration = getattr(model, "collaboration", None)
+    if isinstance(collaboration, FeatureFusion):
+        return f"features/{type(collaboration.fusion).__name__}"
+    return getattr(collaboration, "name", "unknown")
 
 
 def switch_fusion(model: nn.Module, name: str, *, model_name: str) -> str:
     """Change ``model`` in place to collaborate with ``name``; returns a description of the change."""
-    if not hasattr(model, "share"):
+    collaboration = getattr(model, "collaboration", None)
+    if not isinstance(collaboration, Collaboration):
         raise ConfigError(f"--fusion {name}: model {model_name!r} has no switchable collaboration strategy")
     before = current_strategy(model)
-    if name in _SHARE_OF:
-        share = _SHARE_OF[name]
-        if share == "points" and (getattr(model, "camera_encoder", None) is not None
-                                  or getattr(model, "lidar_encoder", None) is None):
-            raise ConfigError(f"--fusion early: model {model_name!r} uses cameras; early fusion exchanges LiDAR "
-                              "points and is defined for LiDAR-only models")
-        model.share = share
+    if name in _NEW:
+        try:
+            model.set_collaboration(_NEW[name]())
+        except ValueError as exc:
+            raise ConfigError(f"--fusion {name}: model {model_name!r}: {exc}") from None
         return f"{before} -> {name}"
+    is_features = isinstance(collaboration, FeatureFusion)
     if name == "max":
-        if model.share != "features" or getattr(model, "fusion", None) is None:
+        if not is_features:
             raise ConfigError(f"--fusion max: model {model_name!r} ({before}) does not fuse intermediate "
                               "features; max fusion needs a model trained with feature sharing")
-        from bm2cp.models.fusion.collab import MaxFusion
-
-        if not isinstance(model.fusion, MaxFusion):
-            model.fusion = MaxFusion(channels=int(model.fusion.out_channels))
+        if not isinstance(collaboration.fusion, MaxFusion):
+            model.set_collaboration(FeatureFusion(
+                communication=collaboration.communication, fusion=MaxFusion(channels=int(collaboration.fusion.out_channels)),
+                confidence_input=collaboration.confidence_input))
         return f"{before} -> max"
-    trained = {"features/MaxFusion": "max", "features/ConcatFusion": "concat",
-               "features/AttentionFusion": "attention"}.get(before)
-    if name == trained:
+    if is_features and name in _TRAINED and type(collaboration.fusion) is _TRAINED[name]:
         return f"{before} (unchanged)"
     raise ConfigError(f"--fusion {name}: cannot switch model {model_name!r} ({before}) to {name!r} without "
                       f"weights the checkpoint does not have; switchable without retraining: {', '.join(SWITCHES)}")

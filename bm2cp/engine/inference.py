@@ -65,6 +65,17 @@ def _is_paper_payload(message) -> bool:
     return message.receiver == 0 and message.kind not in ("depth", "pose")
 
 
+def frame_result(index: int, sample, detections, gt_boxes: torch.Tensor, messages) -> FrameResult:
+    """The :class:`FrameResult` of one sample's detections, GT and messages."""
+    return FrameResult(
+        index=index, scenario=str(sample.scenario), timestamp=int(sample.timestamp), ego_id=int(sample.ego_id),
+        boxes=_to_numpy(detections.boxes, 7), scores=_to_numpy(detections.scores), gt_boxes=_to_numpy(gt_boxes, 7),
+        num_elements=sum(m.num_elements for m in messages),
+        num_value_elements=sum(m.num_value_elements for m in messages if _is_paper_payload(m)),
+        num_nonzero=sum(m.num_nonzero for m in messages if _is_paper_payload(m)),
+        num_bytes=sum(m.num_bytes for m in messages), num_messages=len(messages))
+
+
 @torch.no_grad()
 def run_inference(model: torch.nn.Module, loader: Iterable, indices: Sequence[int], *, device: torch.device,
                   progress: bool = False, desc: str = "eval") -> list[FrameResult]:
@@ -80,16 +91,8 @@ def run_inference(model: torch.nn.Module, loader: Iterable, indices: Sequence[in
             output = model(batch)
             detections = model.postprocess(output, batch)
             for b, det in enumerate(detections):
-                sample = batch.samples[b]
                 msgs = output.messages[b] if b < len(output.messages) else []
-                results.append(FrameResult(
-                    index=int(next(it)), scenario=str(sample.scenario), timestamp=int(sample.timestamp),
-                    ego_id=int(sample.ego_id), boxes=_to_numpy(det.boxes, 7), scores=_to_numpy(det.scores),
-                    gt_boxes=_to_numpy(batch.gt_boxes[b], 7),
-                    num_elements=sum(m.num_elements for m in msgs),
-                    num_value_elements=sum(m.num_value_elements for m in msgs if _is_paper_payload(m)),
-                    num_nonzero=sum(m.num_nonzero for m in msgs if _is_paper_payload(m)),
-                    num_bytes=sum(m.num_bytes for m in msgs), num_messages=len(msgs)))
+                results.append(frame_result(int(next(it)), batch.samples[b], det, batch.gt_boxes[b], msgs))
     finally:
         bar.close()
         model.train(was_training)

@@ -16,7 +16,7 @@ from typing import Any, Literal
 from bm2cp.config import config_from_dict, read_yaml_mapping
 from bm2cp.errors import ConfigError
 from bm2cp.models.config import CONFIG_DIR, SCALES, DetectorConfig, merge_params
-from bm2cp.models.detector import ConfidenceInput
+from bm2cp.models.collaboration import ConfidenceInput
 
 
 @dataclass(kw_only=True)

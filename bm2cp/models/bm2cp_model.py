@@ -1,6 +1,6 @@
 """The BM2CP model in the zoo (``bm2cp``) and its Table 3 ablation variants, composed from shared parts.
 
-Composition (a :class:`CollaborativeDetector` with ``share="features"``)::
+Composition (a :class:`CollaborativeDetector` with a :class:`FeatureFusion` collaboration)::
 
     PointPillars (own frame) ─┐
     LiftSplatEncoder ─────────┴─ BM2CPModalFusion ─ ResNet BEV backbone ─ PreferenceCommunication
@@ -28,6 +28,7 @@ from bm2cp.errors import ConfigError
 from bm2cp.models.bm2cp_config import BM2CPConfig, bm2cp_config
 from bm2cp.models.config import merge_params
 from bm2cp.models.camera.depth_loss import DepthLoss
+from bm2cp.models.collaboration import FeatureFusion
 from bm2cp.models.camera.lss import LiftSplatEncoder
 from bm2cp.models.aux_losses import combine
 from bm2cp.models.comm.importance import ImportanceHead, ImportanceLoss
@@ -93,11 +94,8 @@ def build_bm2cp_from_config(cfg: BM2CPConfig) -> CollaborativeDetector:
         modal_fusion=modal,
         backbone=backbone,
         head=anchor_head(shared, in_channels=head_channels, grid=head_grid),
-        share="features",
-        communication=comm,
-        fusion=fusion,
+        collaboration=FeatureFusion(communication=comm, fusion=fusion, confidence_input=p.confidence_input),
         aux_loss=combine(losses),
-        confidence_input=p.confidence_input,
     )
 
 

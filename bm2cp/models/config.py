@@ -16,7 +16,7 @@ from typing import Any, Literal
 from bm2cp.config import config_from_dict, read_yaml_mapping
 from bm2cp.errors import ConfigError
 from bm2cp.models.backbones.resnet_bev import Upsample
-from bm2cp.models.detector import ConfidenceInput
+from bm2cp.models.collaboration import ConfidenceInput
 from bm2cp.models.parts import BEVGridSpec
 
 CONFIG_DIR = Path(__file__).resolve().parent.parent / "configs" / "models"

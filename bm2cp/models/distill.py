@@ -30,6 +30,7 @@ import yaml
 
 from bm2cp.data.sample import Batch
 from bm2cp.errors import BM2CPError, ConfigError
+from bm2cp.models.collaboration import EarlyFusion
 from bm2cp.models.comm.exchange import exchange_points
 from bm2cp.models.parts import AuxiliaryLoss, BEVGridSpec, ModelOutput
 
@@ -69,8 +70,8 @@ def load_teacher(path: str, *, grid: BEVGridSpec, channels: int) -> torch.nn.Mod
             raise ConfigError(f"{weights}: holds no training config to rebuild the teacher from")
         with torch.random.fork_rng(devices=[]):  # its random init is overwritten: keep the student's RNG stream
             teacher = build_model(section["name"], section.get("params") or {})
-        if getattr(teacher, "share", None) != "points":
-            raise ConfigError(f"{weights}: a {section['name']!r} model, not an early-fusion detector (share=points)")
+        if not isinstance(getattr(teacher, "collaboration", None), EarlyFusion):
+            raise ConfigError(f"{weights}: a {section['name']!r} model, not an early-fusion detector")
         head_grid, c = teacher.head.grid, teacher.ego_backbone.out_channels
         if head_grid != grid or c != channels:
             raise ConfigError(f"{weights}: its maps ({c} channels on {head_grid}) are not the student's "

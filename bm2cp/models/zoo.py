@@ -27,7 +27,8 @@ from bm2cp.models.comm.occupied import OccupiedCommunication
 from bm2cp.models.comm.when2com import When2comCommunication
 from bm2cp.models.comm.where2comm import Where2commCommunication
 from bm2cp.models.config import DetectorConfig, detector_config
-from bm2cp.models.detector import CollaborativeDetector, ShareLevel
+from bm2cp.models.collaboration import Collaboration, EarlyFusion, FeatureFusion, LateFusion, NoCollaboration
+from bm2cp.models.detector import CollaborativeDetector
 from bm2cp.models.fusion.attention import AttentionFusion
 from bm2cp.models.fusion.cobevt import CoBEVTFusion
 from bm2cp.models.distill import DistillationLoss
@@ -114,6 +115,14 @@ def anchor_head(cfg: DetectorConfig, *, in_channels: int, grid: BEVGridSpec) -> 
     )
 
 
+def _dense(cfg: DetectorConfig) -> DenseCommunication:
+    return DenseCommunication()
+
+
+def _attention(cfg: DetectorConfig, channels: int) -> AttentionFusion:
+    return AttentionFusion(channels=channels, heads=cfg.fusion.attention_heads)
+
+
 def where2comm_communication(cfg: DetectorConfig) -> Where2commCommunication:
     c = cfg.comm
     return Where2commCommunication(
@@ -122,18 +131,36 @@ def where2comm_communication(cfg: DetectorConfig) -> Where2commCommunication:
     )
 
 
+Collaborate = Callable[[DetectorConfig, int], Collaboration]
+
+
+def feature_fusion(
+    communication: Callable[[DetectorConfig], Communication],
+    fusion: Callable[[DetectorConfig, int], CollabFusion],
+    *,
+    confidence_from_config: bool = False,
+) -> Collaborate:
+    """Intermediate fusion with these parts (``confidence_from_config``: the communication's confidence maps
+    are scored as ``comm.confidence_input`` says; else on the raw maps)."""
+    def build(cfg: DetectorConfig, channels: int) -> FeatureFusion:
+        try:
+            fuse = fusion(cfg, channels)
+        except ValueError as exc:
+            raise ConfigError(f"fusion: {exc}") from None
+        confidence = cfg.comm.confidence_input if confidence_from_config else "features"  # checked by its type
+        return FeatureFusion(communication=communication(cfg), fusion=fuse, confidence_input=confidence)
+
+    return build
+
+
 def pointpillars(
     params: dict[str, Any],
     *,
-    share: ShareLevel,
-    communication: Callable[[DetectorConfig], Communication] | None = None,
-    fusion: Callable[[DetectorConfig, int], CollabFusion] | None = None,
-    confidence_from_config: bool = False,
+    collaborate: Collaborate,
     fuse_before_backbone: Callable[[DetectorConfig], bool] | None = None,
 ) -> CollaborativeDetector:
-    """A PointPillars detector with the given collaboration parts (``confidence_from_config``: the
-    communication's confidence maps are scored as ``comm.confidence_input`` says; else on the raw maps;
-    ``fuse_before_backbone``: True fuses the pillar maps and runs the backbone on the fused ego map)."""
+    """A PointPillars detector collaborating as ``collaborate(cfg, channels of the sent maps)`` builds
+    (``fuse_before_backbone``: True fuses the pillar maps and runs the backbone on the fused ego map)."""
     cfg = detector_config(params)
     encoder = pillar_encoder(cfg)
     network = bev_backbone(cfg, in_channels=encoder.out_channels)
@@ -142,16 +169,10 @@ def pointpillars(
         backbone, ego_backbone = IdentityBackbone(channels=encoder.out_channels), network
     else:
         backbone, ego_backbone = network, None
-    c = network.out_channels
-    try:
-        fuse = None if fusion is None else fusion(cfg, backbone.out_channels)
-    except ValueError as exc:
-        raise ConfigError(f"fusion: {exc}") from None
-    confidence = cfg.comm.confidence_input if confidence_from_config else "features"  # checked by its config type
     return CollaborativeDetector(
-        lidar_encoder=encoder, backbone=backbone, head=anchor_head(cfg, in_channels=c, grid=head_grid),
-        share=share, communication=None if communication is None else communication(cfg), fusion=fuse,
-        confidence_input=confidence, ego_backbone=ego_backbone,
+        lidar_encoder=encoder, backbone=backbone,
+        head=anchor_head(cfg, in_channels=network.out_channels, grid=head_grid),
+        collaboration=collaborate(cfg, backbone.out_channels), ego_backbone=ego_backbone,
     )
 
 
@@ -159,19 +180,19 @@ def pointpillars(
 @register("no_fusion")
 def no_fusion(params: dict[str, Any]) -> CollaborativeDetector:
     """Ego only: no communication."""
-    return pointpillars(params, share="none")
+    return pointpillars(params, collaborate=lambda cfg, c: NoCollaboration())
 
 
 @register("late")
 def late(params: dict[str, Any]) -> CollaborativeDetector:
     """Late fusion: boxes sent and merged with rotated NMS in the ego frame."""
-    return pointpillars(params, share="boxes")
+    return pointpillars(params, collaborate=lambda cfg, c: LateFusion())
 
 
 @register("early")
 def early(params: dict[str, Any]) -> CollaborativeDetector:
     """Early fusion: raw points sent, merged in the ego frame and voxelised once."""
-    return pointpillars(params, share="points")
+    return pointpillars(params, collaborate=lambda cfg, c: EarlyFusion())
 
 
 @register("fcooper")
@@ -186,38 +207,36 @@ def fcooper(params: dict[str, Any]) -> CollaborativeDetector:
     def communication(cfg: DetectorConfig) -> Communication:
         return OccupiedCommunication() if before(cfg) else DenseCommunication()
 
-    return pointpillars(params, share="features", communication=communication,
-                        fusion=lambda cfg, c: MaxFusion(channels=c), fuse_before_backbone=before)
+    return pointpillars(params, collaborate=feature_fusion(communication, lambda cfg, c: MaxFusion(channels=c)),
+                        fuse_before_backbone=before)
 
 
 @register("concat")
 def concat(params: dict[str, Any]) -> CollaborativeDetector:
     """Dense BEV features, [ego, max of collaborators] concatenated and mixed by a 1x1 conv."""
-    return pointpillars(params, share="features", communication=lambda cfg: DenseCommunication(),
-                        fusion=lambda cfg, c: ConcatFusion(channels=c, bn_momentum=cfg.bn_momentum))
+    return pointpillars(params, collaborate=feature_fusion(
+        _dense, lambda cfg, c: ConcatFusion(channels=c, bn_momentum=cfg.bn_momentum)))
 
 
 @register("attention")
 def attention(params: dict[str, Any]) -> CollaborativeDetector:
     """Dense BEV features, per-cell multi-head attention across agents (OpenCOOD AttFusion, learned)."""
-    return pointpillars(params, share="features", communication=lambda cfg: DenseCommunication(),
-                        fusion=lambda cfg, c: AttentionFusion(channels=c, heads=cfg.fusion.attention_heads))
+    return pointpillars(params, collaborate=feature_fusion(_dense, _attention))
 
 
 @register("where2comm")
 def where2comm(params: dict[str, Any]) -> CollaborativeDetector:
     """Where2comm: confidence-selected sparse BEV cells, attention fusion."""
-    return pointpillars(params, share="features", communication=where2comm_communication,
-                        fusion=lambda cfg, c: AttentionFusion(channels=c, heads=cfg.fusion.attention_heads),
-                        confidence_from_config=True)
+    return pointpillars(params, collaborate=feature_fusion(where2comm_communication, _attention,
+                                                           confidence_from_config=True))
 
 
 @register("v2vnet")
 def v2vnet(params: dict[str, Any]) -> CollaborativeDetector:
     """V2VNet: dense BEV features, K rounds of masked mean messages and ConvGRU updates (``fusion.v2vnet``)."""
-    return pointpillars(params, share="features", communication=lambda cfg: DenseCommunication(),
-                        fusion=lambda cfg, c: V2VNetFusion(channels=c, rounds=cfg.fusion.v2vnet.rounds,
-                                                           kernel=cfg.fusion.v2vnet.kernel))
+    return pointpillars(params, collaborate=feature_fusion(
+        _dense, lambda cfg, c: V2VNetFusion(channels=c, rounds=cfg.fusion.v2vnet.rounds,
+                                            kernel=cfg.fusion.v2vnet.kernel)))
 
 
 @register("cobevt")
@@ -228,7 +247,7 @@ def cobevt(params: dict[str, Any]) -> CollaborativeDetector:
         return CoBEVTFusion(channels=c, depth=f.depth, window=f.window, dim_head=f.dim_head,
                             ffn_ratio=f.ffn_ratio, dropout=f.dropout, max_agents=f.max_agents)
 
-    return pointpillars(params, share="features", communication=lambda cfg: DenseCommunication(), fusion=fusion)
+    return pointpillars(params, collaborate=feature_fusion(_dense, fusion))
 
 
 @register("when2com")
@@ -246,8 +265,7 @@ def when2com(params: dict[str, Any]) -> CollaborativeDetector:
             prune_threshold=w.prune_threshold, bn_momentum=cfg.bn_momentum,
         )
 
-    return pointpillars(params, share="features", communication=communication,
-                        fusion=lambda cfg, c: When2comFusion(channels=c))
+    return pointpillars(params, collaborate=feature_fusion(communication, lambda cfg, c: When2comFusion(channels=c)))
 
 
 @register("v2xvit")
@@ -260,16 +278,15 @@ def v2xvit(params: dict[str, Any]) -> CollaborativeDetector:
                             window_heads=f.window_heads, window_dim_heads=f.window_dim_heads,
                             ffn_ratio=f.ffn_ratio, dropout=f.dropout, dpe_ratio=f.dpe_ratio)
 
-    return pointpillars(params, share="features", communication=lambda cfg: DenseCommunication(), fusion=fusion)
+    return pointpillars(params, collaborate=feature_fusion(_dense, fusion))
 
 
 @register("disconet")
 def disconet(params: dict[str, Any]) -> CollaborativeDetector:
     """DiscoNet: dense BEV features, per-cell edge weights softmaxed over agents (``fusion.disconet``), trained
     against a frozen early-fusion teacher (``distill``: its run folder, loaded for training only)."""
-    model = pointpillars(params, share="features", communication=lambda cfg: DenseCommunication(),
-                         fusion=lambda cfg, c: DiscoFusion(channels=c, hidden=cfg.fusion.disconet.hidden,
-                                                           bn_momentum=cfg.bn_momentum))
+    model = pointpillars(params, collaborate=feature_fusion(
+        _dense, lambda cfg, c: DiscoFusion(channels=c, hidden=cfg.fusion.disconet.hidden, bn_momentum=cfg.bn_momentum)))
     distill = detector_config(params).distill
     if distill.weight > 0:  # the detector adds the loss's terms to the task loss (CollaborativeDetector.loss)
         model.aux_loss = DistillationLoss(teacher=distill.teacher, weight=distill.weight, grid=model.head.grid,

@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 import torch
 
+from bm2cp.models.collaboration import NoCollaboration
 from bm2cp.errors import ConfigError
 from bm2cp.geometry.poses import pose_from_xyz_yaw
 from bm2cp.models.backbones.identity import IdentityBackbone
@@ -78,7 +79,7 @@ def test_one_agent_equals_no_fusion(params):
 def test_no_fusion_switch_of_a_pillar_fusion_model_runs_the_backbone(tiny_batch):
     """``bm2cp eval --fusion no_fusion`` on the default F-Cooper: the ego detects through the ego backbone."""
     model = build_model("fcooper", TINY).eval()
-    model.share = "none"
+    model.set_collaboration(NoCollaboration())
     with torch.no_grad():
         out = model(tiny_batch)
     assert out.head.cls_logits.shape[-2:] == model.head.grid.shape

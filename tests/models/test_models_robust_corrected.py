@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 import torch
 
+from bm2cp.models.collaboration import LateFusion, NoCollaboration
 from bm2cp.data.sample import CooperativeSample
 from bm2cp.data.types import AgentFrame
 from bm2cp.errors import ConfigError
@@ -125,10 +126,10 @@ def test_untrained_detector_finds_nothing_and_poses_stay_shared():
 
 def test_refused_where_nothing_is_shared_or_nothing_detects():
     model = build_model("where2comm", TINY)
-    model.share = "none"
+    model.set_collaboration(NoCollaboration())
     with pytest.raises(ConfigError, match="no_fusion"):
         pose_corrected(model, model_name="where2comm")
     with pytest.raises(ConfigError, match="single-agent detection"):
         pose_corrected(torch.nn.Linear(2, 2), model_name="tiny")
-    model.share = "boxes"  # late fusion: boxes are moved with the corrected poses too
+    model.set_collaboration(LateFusion())  # late fusion: boxes are moved with the corrected poses too
     assert isinstance(pose_corrected(model, model_name="where2comm"), PoseCorrectedDetector)

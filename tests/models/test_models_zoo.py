@@ -80,6 +80,7 @@ def test_camera_only_composition_is_expressible():
     from bm2cp.data.sample import Batch
     from bm2cp.models.backbones.resnet_bev import ResNetBEVBackbone
     from bm2cp.models.comm.dense import DenseCommunication
+    from bm2cp.models.collaboration import FeatureFusion, NoCollaboration
     from bm2cp.models.detector import CollaborativeDetector
     from bm2cp.models.fusion.collab import MaxFusion
     from bm2cp.models.heads.anchor_head import AnchorHead
@@ -104,8 +105,8 @@ def test_camera_only_composition_is_expressible():
                                  upsample_strides=[1, 2], upsample_filters=[8, 8], shrink_channels=None)
     model = CollaborativeDetector(
         lidar_encoder=None, camera_encoder=LearnedMapCamera(), backbone=backbone,
-        head=AnchorHead(in_channels=16, grid=grid), communication=DenseCommunication(),
-        fusion=MaxFusion(channels=16),
+        head=AnchorHead(in_channels=16, grid=grid),
+        collaboration=FeatureFusion(communication=DenseCommunication(), fusion=MaxFusion(channels=16)),
     )
     assert model.modalities == "camera"
     batch = Batch(record_len=torch.tensor([3]), to_ego=torch.eye(4).expand(3, 4, 4).clone(), points=[None] * 3,
@@ -117,4 +118,4 @@ def test_camera_only_composition_is_expressible():
     assert [m.sender for m in out.messages[0]] == [2]
     assert len(model.postprocess(out, batch)) == 1
     with pytest.raises(ValueError, match="LiDAR or a camera"):
-        CollaborativeDetector(lidar_encoder=None, backbone=backbone, head=model.head, share="none")
+        CollaborativeDetector(lidar_encoder=None, backbone=backbone, head=model.head, collaboration=NoCollaboration())

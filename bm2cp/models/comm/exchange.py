@@ -42,28 +42,40 @@ def _in_range(points: torch.Tensor, grid: BEVGridSpec) -> torch.Tensor:
     return ((points[:, :3] >= lo) & (points[:, :3] < hi)).all(dim=1)
 
 
-def exchange_points(
+def points_messages(
     points: Sequence[torch.Tensor | None], record_len: torch.Tensor, to_ego: torch.Tensor, grid: BEVGridSpec
-) -> tuple[list[torch.Tensor | None], list[list[Message]]]:
-    """Early fusion: per sample, the ego cloud merged with the collaborators' sent points (ego frame).
-
-    Returns the B merged clouds (``None`` when no agent of the sample has LiDAR) and the messages.
-    """
-    merged: list[torch.Tensor | None] = []
+) -> list[list[Message]]:
+    """Early fusion's sending side: per sample, each collaborator's points that fall in the ego's range, in the
+    collaborator's own frame (a collaborator without LiDAR sends nothing)."""
     messages: list[list[Message]] = []
     for start, n in zip(sample_offsets(record_len), record_len.tolist()):
-        parts = [] if points[start] is None else [points[start]]
         msgs = []
         for j in range(1, int(n)):
             p = points[start + j]
             if p is None:
                 continue
             t = to_ego[start + j].to(p.device).float()
-            sent = p[_in_range(transform_points_torch(p, t), grid)]
-            msgs.append(Message(sender=j, receiver=0, kind="points", values=sent, transform=t))
-            parts.append(transform_points_torch(sent, t))
-        merged.append(torch.cat(parts, dim=0) if parts else None)
+            msgs.append(Message(sender=j, receiver=0, kind="points", values=p[_in_range(transform_points_torch(p, t),
+                                                                                        grid)], transform=t))
         messages.append(msgs)
+    return messages
+
+
+def merge_points(ego: torch.Tensor | None, messages: Sequence[Message]) -> torch.Tensor | None:
+    """Early fusion's receiving side: the ego cloud and the received points moved into the ego frame, in message
+    order (``None`` when there are none)."""
+    parts = [] if ego is None else [ego]
+    parts += [transform_points_torch(m.values, m.transform.to(m.values.device)) for m in messages
+              if m.kind == "points"]
+    return torch.cat(parts, dim=0) if parts else None
+
+
+def exchange_points(
+    points: Sequence[torch.Tensor | None], record_len: torch.Tensor, to_ego: torch.Tensor, grid: BEVGridSpec
+) -> tuple[list[torch.Tensor | None], list[list[Message]]]:
+    """Both sides of early fusion: per sample, the merged cloud (ego frame) and the messages."""
+    messages = points_messages(points, record_len, to_ego, grid)
+    merged = [merge_points(points[start], msgs) for start, msgs in zip(sample_offsets(record_len), messages)]
     return merged, messages
 
 

@@ -27,6 +27,7 @@ from torch import nn
 from bm2cp.data.sample import Batch
 from bm2cp.errors import ConfigError
 from bm2cp.geometry.boxes import limit_period
+from bm2cp.models.collaboration import NoCollaboration
 from bm2cp.models.comm.message import Message
 from bm2cp.models.parts import ModelOutput, sample_offsets
 from bm2cp.models.robust.local_boxes import LocalBoxes, LocalBoxesConfig, detect_local
@@ -152,12 +153,12 @@ class PoseCorrectedDetector(nn.Module):
 def pose_corrected(model: nn.Module, *, model_name: str,
                    config: PoseCorrectionConfig = PoseCorrectionConfig()) -> PoseCorrectedDetector:
     """``model`` wrapped for pose-corrected evaluation; :class:`ConfigError` when correction makes no sense."""
-    share = getattr(model, "share", None)
+    collaboration = getattr(model, "collaboration", None)
     head = getattr(model, "head", None)
-    if share is None or not hasattr(model, "encode") or not hasattr(head, "decode_candidates"):
+    if collaboration is None or not hasattr(model, "encode") or not hasattr(head, "decode_candidates"):
         raise ConfigError(f"--pose-correction: model {model_name!r} has no single-agent detection path "
                           "(encode + anchor head) to find the boxes the pose graph needs")
-    if share == "none":
+    if isinstance(collaboration, NoCollaboration):
         raise ConfigError(f"--pose-correction: model {model_name!r} collaborates with nobody (no_fusion): there "
                           "is no relative pose to correct")
     return PoseCorrectedDetector(model=model, config=config)

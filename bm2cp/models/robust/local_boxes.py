@@ -33,7 +33,7 @@ from bm2cp.data.sample import Batch
 from bm2cp.geometry.boxes import limit_period
 from bm2cp.geometry.iou import bev_iou
 from bm2cp.geometry.nms import rotated_nms
-from bm2cp.models.detector import select_agents
+from bm2cp.models.select import select_agents
 from bm2cp.models.robust.pose_graph import AgentBoxes
 
 
