@@ -1,8 +1,9 @@
 """Validate an OPV2V / V2XSet or DAIR-V2X-C dataset folder (format detected from what is on disk).
 
 Every file is read the way the training readers read it; the command keeps going past errors and prints a
-table of counts per split (scenarios, frames, agents, cameras, boxes, points), every problem with its file,
-and the first warnings (missing sensor files and other things the readers tolerate).
+table of counts per split (scenarios, frames, agents, cameras, boxes, points), every problem with its file
+(also what a reader would leave out, such as sensor files whose frame YAML is missing, and a split without
+frames), and the first warnings (missing sensor files and other things the readers tolerate).
 
 Exit code: 0 no problem, 1 problems found, 2 the path is not a dataset folder.
 
@@ -34,7 +35,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--max-frames", type=_positive_int, default=None, metavar="N",
                         help="check at most N frames per split, spread evenly (default: all)")
     parser.add_argument("--quick", action="store_true",
-                        help="check metadata and calibration only; point clouds and images are not decoded")
+                        help="check metadata and calibration only; point clouds and images are not decoded "
+                             "(image headers are read, to match image sizes with intrinsics)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 

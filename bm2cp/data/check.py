@@ -5,26 +5,30 @@ A *problem* makes a frame (or part of it) unusable: an unreadable, truncated or 
 key, a wrong shape, a non-finite value, an image without calibration. A *warning* is something the readers
 handle but the user may want to know: a missing sensor file (the agent then has no LiDAR / fewer cameras), an
 agent lacking some of the ego's frames, a missing ``data_protocol.yaml``. Each file is checked on its own so
-one bad file never hides another. ``quick`` skips decoding point clouds and images (only their presence is
-checked); ``max_frames`` checks at most that many frames per split, spread evenly over the split.
+one bad file never hides another. What a reader would leave out (sensor files without their frame YAML) and
+a split without frames are problems too. ``quick`` skips decoding point clouds and images (only their presence
+and image headers are checked); ``max_frames`` checks at most that many frames per split, spread evenly.
 """
 
 from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
 
 import numpy as np
 from tqdm import tqdm
 
 from bm2cp.data.dair import DAIRReader, read_calib, read_labels
+from bm2cp.data.dair_fields import read_intrinsic
 from bm2cp.data.datasets import detect_format
-from bm2cp.data.io import finite_array, read_depth_png, read_image, read_json, read_pcd, read_yaml, require_key
+from bm2cp.data.io import image_size, read_depth_png, read_image, read_pcd, read_yaml
 from bm2cp.data.opv2v import OPV2VReader, sort_agent_folders
+from bm2cp.data.opv2v_fields import check_principal_point
 from bm2cp.errors import DataFormatError
 
-_CAMERA_FILE = re.compile(r"^(\d+)_camera(\d+)\.png$")
+_CAMERA_FILE = re.compile(r"^([0-9]{1,18})_camera([0-9]{1,4})\.png$")
 _WARNINGS_SHOWN = 30
 
 
@@ -113,6 +117,8 @@ def check_dataset(path: str | Path, *, max_frames: int | None = None, quick: boo
         _check_opv2v(Path(path), report, max_frames, progress)
     else:
         _check_dair(Path(path), report, max_frames, progress)
+    if not report.problems and not any(c.frames for c in report.splits.values()):
+        report.problem(path, "the dataset holds no frame in any split")
     return report
 
 
@@ -143,8 +149,12 @@ def _check_opv2v(root: Path, report: CheckReport, max_frames: int | None, progre
                 if lacking:
                     report.warn(folder / str(aid), f"lacks {len(lacking)} of the ego's frames "
                                                    f"(first {lacking[0]:06d}); it is left out of those frames")
+            for exc in reader.left_out(split, scenario):
+                report.error(exc)
             counts.frames += len(ego_ts)
             frames += [(scenario, t, ids) for t in ego_ts]
+        if counts.frames == 0:
+            report.problem(root / split, "split holds no frame (no scenario whose first agent has a frame YAML)")
         listings: dict[Path, dict[int, set[int]]] = {}
         for scenario, t, ids in tqdm(_select(frames, max_frames), desc=f"check {split}", unit="frame",
                                      disable=not progress, leave=False):
@@ -201,16 +211,24 @@ def _check_opv2v_agent(reader: OPV2VReader, split: str, scenario: str, aid: int,
         if i not in files:
             report.warn(ypath, f"camera{i} has no image file (the agent has fewer cameras)")
             continue
+        intrinsic = None
         try:
             if agent is not None:
-                reader.camera_calibration(ypath, meta, i, agent.lidar_pose)
+                intrinsic = reader.camera_calibration(ypath, meta, i, agent.lidar_pose)[0]
             counts.cameras += 1
         except DataFormatError as exc:
             report.error(exc)
+        size_check = None if intrinsic is None else partial(check_principal_point, image, ypath, f"camera{i}",
+                                                            intrinsic)
         if report.quick:
+            try:
+                if size_check is not None:
+                    size_check(image_size(image))  # the header alone: nothing is decoded
+            except DataFormatError as exc:
+                report.error(exc)
             continue
         try:
-            shape = read_image(image).shape[:2]
+            shape = read_image(image, check_size=size_check).shape[:2]
             depth = reader.frame_path(split, scenario, aid, t, f"_camera{i}_depth.png")
             if depth.is_file() and read_depth_png(depth).shape != shape:
                 report.problem(depth, f"depth map size differs from the image's {shape}")
@@ -221,18 +239,13 @@ def _check_opv2v_agent(reader: OPV2VReader, split: str, scenario: str, aid: int,
 # --------------------------------------------------------------------------------------------------- DAIR
 def _check_dair(root: Path, report: CheckReport, max_frames: int | None, progress: bool) -> None:
     try:
-        reader = DAIRReader(root)
+        reader = DAIRReader(root, strict=False)
         index = reader.index()
-        missing = reader.missing_split_ids()
     except DataFormatError as exc:
         report.error(exc)
         return
-    for exc in reader.record_problems:
+    for exc in reader.problems():
         report.error(exc)
-    for split, ids in missing.items():
-        if ids:
-            report.problem(root / f"{split}.json", f"{len(ids)} frame id(s) of split {split} are not in "
-                                                   f"cooperative/data_info.json (first {ids[0]:06d})")
     for split, scenarios in index.timestamps.items():
         counts = report.splits.setdefault(split, SplitCounts())
         counts.scenarios = len(scenarios)
@@ -286,9 +299,9 @@ def _check_dair_frame(reader: DAIRReader, fid: int, counts: SplitCounts, report:
             continue
         counts.cameras += 1
         intrinsic = p[f"{side}_intrinsic"]
+        camera = None
         try:
-            calib = read_json(intrinsic)
-            finite_array(intrinsic, require_key(intrinsic, calib, "cam_K"), (3, 3), "cam_K")
+            camera = read_intrinsic(intrinsic)
         except DataFormatError as exc:
             report.error(exc)
         try:
@@ -297,6 +310,8 @@ def _check_dair_frame(reader: DAIRReader, fid: int, counts: SplitCounts, report:
             report.error(exc)
         if not report.quick:
             try:
-                read_image(image)
+                shape = read_image(image).shape
+                if camera is not None:
+                    camera.check_image(intrinsic, shape)
             except DataFormatError as exc:
                 report.error(exc)

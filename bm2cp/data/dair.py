@@ -30,15 +30,22 @@ Conventions chosen here:
 - Intensity: DAIR stores 8-bit reflectivity as floats; ``read_pcd`` divides by 256 when the largest value
   exceeds 1 (see :func:`bm2cp.data.io.normalise_intensity`); the writer stores ``256 * intensity``.
 - Splits: without any split file every frame is listed under ``train``.
+- Checks (:mod:`bm2cp.data.dair_fields`): ids are integers or digit strings within int64; numbers are finite
+  and within plausible bounds; rotations are orthonormal; paths stay inside the root; ``cam_D`` has the 5
+  plumb_bob coefficients. A record of ``data_info.json`` that cannot be used, or a split id it lacks, is an
+  error of the reader (``strict``): a frame is never dropped silently.
 """
 
 from __future__ import annotations
 
-import hashlib
 from pathlib import Path
 
 import numpy as np
 
+from bm2cp.data.dair_fields import (
+    MAX_BOX_SIZE_M, MAX_COORD_M, MAX_YAW_RAD, describe, frame_id, number, object_id, read_intrinsic, record_frame_id,
+    rotation_matrix,
+)
 from bm2cp.data.io import finite_array, read_image, read_json, read_pcd, require_key
 from bm2cp.data.types import VEHICLE_CLASSES, AgentFrame, CameraView, DatasetIndex, ScenarioFrame
 from bm2cp.errors import DataFormatError
@@ -49,7 +56,6 @@ VEH, INF = "vehicle-side", "infrastructure-side"
 SPLIT_FILES = {"train": "train.json", "validate": "val.json", "test": "test.json"}
 _CLASS_BY_LOWER = {c.lower(): c for c in VEHICLE_CLASSES}
 _INFRA_ID_OFFSET = 1_000_000
-_RECORD_KEYS = ("vehicle_pointcloud_path", "infrastructure_pointcloud_path", "cooperative_label_path")
 
 
 def read_calib(path: Path) -> np.ndarray:
@@ -58,10 +64,8 @@ def read_calib(path: Path) -> np.ndarray:
     if isinstance(data, dict) and "transform" in data:
         data = data["transform"]
     m = np.eye(4)
-    m[:3, :3] = finite_array(path, require_key(path, data, "rotation"), (3, 3), "rotation")
-    m[:3, 3] = finite_array(path, require_key(path, data, "translation"), (3,), "translation")
-    if abs(np.linalg.det(m[:3, :3]) - 1.0) > 1e-2:
-        raise DataFormatError(path, f"rotation is not a rotation matrix (det = {np.linalg.det(m[:3, :3]):.3f})")
+    m[:3, :3] = rotation_matrix(path, require_key(path, data, "rotation"), "rotation")
+    m[:3, 3] = finite_array(path, require_key(path, data, "translation"), (3,), "translation", bound=MAX_COORD_M)
     return m
 
 
@@ -70,53 +74,53 @@ def calib_dict(matrix: np.ndarray) -> dict:
     return {"rotation": rotation, "translation": translation}
 
 
-def _label_id(obj: dict, position: int, offset: int) -> int:
-    for key in ("id", "track_id", "token"):
-        if obj.get(key) is not None:
-            try:
-                return int(obj[key])
-            except (TypeError, ValueError):
-                # A string token: a stable 60-bit number from its hash keeps equal tokens equal.
-                return int(hashlib.sha1(str(obj[key]).encode()).hexdigest()[:15], 16)
-    return position + offset
-
-
-def _xyz(path: Path, obj: dict, key: str, names: tuple[str, str, str], where: str) -> list[float]:
+def _xyz(path: Path, obj: dict, key: str, names: tuple[str, str, str], where: str, *,
+         bound: float) -> list[float]:
     d = require_key(path, obj, key, where)
-    try:
-        vals = [float(require_key(path, d, n, f"{where}.{key}")) for n in names]
-    except (TypeError, ValueError):
-        raise DataFormatError(path, f"{where}.{key} holds a non-number") from None
-    return finite_array(path, vals, (3,), f"{where}.{key}").tolist()
+    return [number(path, require_key(path, d, n, f"{where}.{key}"), f"{where}.{key}.{n}", bound=bound)
+            for n in names]
 
 
 def read_labels(path: Path, *, world: bool, id_offset: int = 0) -> tuple[np.ndarray, np.ndarray, list[str]]:
     """A DAIR label file -> (M, 7) boxes (world frame if ``world`` else the side's LiDAR frame), ids, classes."""
     data = read_json(path)
     if not isinstance(data, list):
-        raise DataFormatError(path, f"a label file must hold a list of objects, got {type(data).__name__}")
-    rows, ids, classes, corner_sets, corner_rows = [], [], [], [], []
+        raise DataFormatError(path, f"a label file must hold a list of objects, got {describe(data)}")
+    rows, ids, classes, corner_sets, corner_rows, kept = [], [], [], [], [], []
     for k, obj in enumerate(data):
         where = f"object {k}"
-        cls = _CLASS_BY_LOWER.get(str(require_key(path, obj, "type", where)).lower())
+        kind = require_key(path, obj, "type", where)
+        if not isinstance(kind, str):
+            raise DataFormatError(path, f"{where}.type must be a string, got {describe(kind)}")
+        cls = _CLASS_BY_LOWER.get(kind.lower())
         if cls is None:
             continue
         if world and obj.get("world_8_points") is not None:
-            corner_sets.append(finite_array(path, obj["world_8_points"], (8, 3), f"{where}.world_8_points"))
+            corner_sets.append(finite_array(path, obj["world_8_points"], (8, 3), f"{where}.world_8_points",
+                                             bound=MAX_COORD_M))
             corner_rows.append(len(rows))
             rows.append(np.zeros(7))
         else:
-            x, y, z = _xyz(path, obj, "3d_location", ("x", "y", "z"), where)
-            l, w, h = _xyz(path, obj, "3d_dimensions", ("l", "w", "h"), where)
-            yaw = finite_array(path, require_key(path, obj, "rotation", where), (1,), f"{where}.rotation")[0]
-            if min(l, w, h) < 0:
-                raise DataFormatError(path, f"{where} has a negative dimension")
+            x, y, z = _xyz(path, obj, "3d_location", ("x", "y", "z"), where, bound=MAX_COORD_M)
+            l, w, h = _xyz(path, obj, "3d_dimensions", ("l", "w", "h"), where, bound=MAX_BOX_SIZE_M)
+            yaw = finite_array(path, require_key(path, obj, "rotation", where), (1,), f"{where}.rotation",
+                                bound=MAX_YAW_RAD)[0]
             rows.append(np.array([x, y, z, l, w, h, yaw]))
-        ids.append(_label_id(obj, k, id_offset))
+        ids.append(object_id(path, obj, k, id_offset, where))
         classes.append(cls)
+        kept.append(k)
     boxes = np.stack(rows) if rows else np.zeros((0, 7))
     if corner_sets:
         boxes[corner_rows] = corners_to_boxes(np.stack(corner_sets))
+    first_with: dict[int, int] = {}
+    for k, i in zip(kept, ids):
+        if first_with.setdefault(i, k) != k:  # agents' boxes are merged by id: one of the two would be lost
+            raise DataFormatError(path, f"object {k} has the id {i} of object {first_with[i]}")
+    for row, k in zip(boxes, kept):
+        if not (row[3:6] > 0).all() or row[3:6].max() > MAX_BOX_SIZE_M:
+            what = "world_8_points" if world and data[k].get("world_8_points") is not None else "3d_dimensions"
+            raise DataFormatError(path, f"object {k}.{what}: box size l w h = {row[3]:g} {row[4]:g} {row[5]:g} m "
+                                        f"is not within (0, {MAX_BOX_SIZE_M:g}] m")
     return boxes, np.asarray(ids, dtype=np.int64), classes
 
 
@@ -141,13 +145,14 @@ class DAIRReader:
     Args:
         root: folder holding ``cooperative``, ``vehicle-side``, ``infrastructure-side`` and the split files.
         labels: ``cooperative`` (world labels for both agents) or ``single`` (each side's own labels).
-
-    Records of ``data_info.json`` that cannot be used are skipped and listed in ``record_problems``.
+        strict: a record of ``data_info.json`` that cannot be used, or a split id that no record has, raises
+            DataFormatError here (training and evaluation never lose a frame silently). ``strict=False``
+            (``check-dataset``) skips them; :meth:`problems` lists them all.
     """
 
     format = "dair"
 
-    def __init__(self, root: str | Path, *, labels: str = "cooperative") -> None:
+    def __init__(self, root: str | Path, *, labels: str = "cooperative", strict: bool = True) -> None:
         if labels not in ("cooperative", "single"):
             raise ValueError(f"labels must be 'cooperative' or 'single', got {labels!r}")
         self.root = Path(root)
@@ -155,48 +160,59 @@ class DAIRReader:
         info_path = self.root / "cooperative" / "data_info.json"
         records = read_json(info_path)
         if not isinstance(records, list):
-            raise DataFormatError(info_path, f"must hold a list of records, got {type(records).__name__}")
+            raise DataFormatError(info_path, f"must hold a list of records, got {describe(records)}")
         self.record_problems: list[DataFormatError] = []
         self._records: dict[int, dict] = {}
         for k, rec in enumerate(records):
             try:
-                for key in _RECORD_KEYS:
-                    if not isinstance(require_key(info_path, rec, key, f"record {k}"), str):
-                        raise DataFormatError(info_path, f"record {k}: '{key}' is not a path string")
-                stem = Path(rec["vehicle_pointcloud_path"]).stem
-                if not stem.isdigit():
-                    raise DataFormatError(info_path, f"record {k}: vehicle frame id {stem!r} is not a number")
-                if int(stem) in self._records:
-                    raise DataFormatError(info_path, f"record {k}: vehicle frame {stem} listed twice")
-                self._records[int(stem)] = rec
+                fid = record_frame_id(info_path, k, rec)
+                if fid in self._records:
+                    raise DataFormatError(info_path, f"record {k}: vehicle frame {fid:06d} listed twice")
+                self._records[fid] = rec
             except DataFormatError as exc:
                 self.record_problems.append(exc)
+        self._splits = self._read_splits()
+        problems = self.problems()
+        if strict and problems:
+            more = f" ({len(problems) - 1} more; bm2cp check-dataset lists them all)" if len(problems) > 1 else ""
+            raise DataFormatError(problems[0].path, problems[0].problem + more)
 
     # ------------------------------------------------------------------------------------------- listing
-    def _split_ids(self) -> dict[str, list[int]]:
+    def _read_splits(self) -> dict[str, list[int]]:
         found = {}
         for split, name in SPLIT_FILES.items():
             path = self.root / name
             if path.is_file():
                 ids = read_json(path)
                 if not isinstance(ids, list):
-                    raise DataFormatError(path, "a split file must hold a list of vehicle frame ids")
-                try:
-                    found[split] = [int(i) for i in ids]
-                except (TypeError, ValueError):
-                    raise DataFormatError(path, "a split file holds an id that is not a number") from None
+                    raise DataFormatError(path, f"a split file must hold a list of vehicle frame ids, got "
+                                                f"{describe(ids)}")
+                found[split] = [frame_id(path, value, f"item {j}") for j, value in enumerate(ids)]
         return found or {"train": sorted(self._records)}
+
+    def _split_ids(self) -> dict[str, list[int]]:
+        return {split: list(ids) for split, ids in self._splits.items()}
+
+    def problems(self) -> list[DataFormatError]:
+        """Unusable records of ``data_info.json``, then one problem per split file listing ids no record has."""
+        found = list(self.record_problems)
+        for split, ids in self.missing_split_ids().items():
+            if ids:
+                found.append(DataFormatError(self.root / SPLIT_FILES[split],
+                                             f"{len(ids)} frame id(s) of split {split} are not in "
+                                             f"cooperative/data_info.json (first {ids[0]:06d})"))
+        return found
 
     def scenario_of(self, frame_id: int) -> str:
         rec = self._records[frame_id]
-        return str(rec.get("scenario", f"{frame_id:06d}"))
+        return str(rec.get("scenario") or f"{frame_id:06d}")
 
     def index(self) -> DatasetIndex:
-        """Splits -> scenarios -> vehicle frame ids; ids listed in a split file but absent from data_info are
-        left out (``missing_split_ids`` names them)."""
+        """Splits -> scenarios -> vehicle frame ids (with ``strict=False``, the ids :meth:`problems` names are
+        left out)."""
         timestamps: dict[str, dict[str, list[int]]] = {}
         agents: dict[str, list[int]] = {}
-        for split, ids in self._split_ids().items():
+        for split, ids in self._splits.items():
             timestamps[split] = {}
             for fid in sorted(set(ids) & set(self._records)):
                 scenario = self.scenario_of(fid)
@@ -205,7 +221,7 @@ class DAIRReader:
         return DatasetIndex(root=str(self.root), format=self.format, timestamps=timestamps, agents=agents)
 
     def missing_split_ids(self) -> dict[str, list[int]]:
-        return {s: sorted(set(ids) - set(self._records)) for s, ids in self._split_ids().items()}
+        return {s: sorted(set(ids) - set(self._records)) for s, ids in self._splits.items()}
 
     # ------------------------------------------------------------------------------------------- loading
     def frame_paths(self, frame_id: int) -> dict[str, Path]:
@@ -240,25 +256,20 @@ class DAIRReader:
         novatel = read_calib(p["veh_novatel_to_world"])
         veh_pose = novatel @ read_calib(p["veh_lidar_to_novatel"])
         inf_pose = read_calib(p["inf_to_world"])
-        info = self.root / "cooperative" / "data_info.json"
-        offset = self._records[int(frame_id)].get("system_error_offset") or {}
-        if not isinstance(offset, dict):
-            raise DataFormatError(info, f"frame {int(frame_id):06d}: system_error_offset must be a mapping")
-        inf_pose[0, 3] += finite_array(info, offset.get("delta_x", 0.0), (1,), "system_error_offset.delta_x")[0]
-        inf_pose[1, 3] += finite_array(info, offset.get("delta_y", 0.0), (1,), "system_error_offset.delta_y")[0]
+        offset = self._records[int(frame_id)].get("system_error_offset") or {}  # checked when listed
+        inf_pose[0, 3] += float(offset.get("delta_x") or 0.0)
+        inf_pose[1, 3] += float(offset.get("delta_y") or 0.0)
         return veh_pose, novatel, inf_pose
 
     def load_camera(self, image_path: Path, intrinsic_path: Path, lidar_to_camera_path: Path) -> CameraView:
-        """The ``front`` camera of one side: image, ``cam_K`` (``cam_D`` kept as distortion), camera -> LiDAR."""
-        calib = read_json(intrinsic_path)
-        intrinsic = finite_array(intrinsic_path, require_key(intrinsic_path, calib, "cam_K"), (3, 3), "cam_K")
-        if intrinsic[0, 0] <= 0 or intrinsic[1, 1] <= 0:
-            raise DataFormatError(intrinsic_path, "cam_K has a non-positive focal length")
-        dist = calib.get("cam_D")
-        distortion = None if dist is None else finite_array(intrinsic_path, dist, (np.size(dist),), "cam_D")
+        """The ``front`` camera of one side: image, ``cam_K`` (``cam_D`` kept as distortion), camera -> LiDAR;
+        intrinsics that are not for the image's size are an error of the intrinsic file."""
+        intrinsic = read_intrinsic(intrinsic_path)
         cam_to_lidar = np.linalg.inv(read_calib(lidar_to_camera_path))
-        return CameraView(name="front", image=read_image(image_path), intrinsic=intrinsic,
-                          cam_to_lidar=cam_to_lidar, distortion=distortion)
+        image = read_image(image_path)
+        intrinsic.check_image(intrinsic_path, image.shape)
+        return CameraView(name="front", image=image, intrinsic=intrinsic.matrix, cam_to_lidar=cam_to_lidar,
+                          distortion=intrinsic.distortion)
 
     def load(self, split: str, scenario: str, timestamp: int, *, load_points: bool = True,
              load_images: bool = True) -> ScenarioFrame:

@@ -19,21 +19,30 @@ Conversions at this boundary (CARLA is left-handed x forward, y right, z up, deg
 
 Agent order: vehicle folders sorted by name as OpenCOOD does (first = default ego), roadside units (negative
 ids) after them. Timestamps of a scenario are those of its first agent; ``load`` includes every agent that has
-that timestamp. ``load_points=False`` / ``load_images=False`` give ``points=None`` / ``cameras=None``.
+that timestamp. ``load_points=False`` / ``load_images=False`` give ``points=None`` / ``cameras=None``. What
+this leaves out (sensor files without a frame YAML, frames the first agent lacks) is never dropped silently:
+:meth:`OPV2VReader.index` warns and :meth:`OPV2VReader.problems` lists it.
+
+Values are checked at this boundary (:mod:`bm2cp.data.opv2v_fields`): ids fit int64, poses, sizes and
+calibrations are finite and plausible, ``type`` is a string, boxes have a positive size, and each image's size
+matches its intrinsics (CARLA's principal point is the image centre).
 """
 
 from __future__ import annotations
 
 import re
+import warnings
 from pathlib import Path
 
 import numpy as np
 
 from bm2cp.data.io import (EGO_CAR_BOX, finite_array, read_depth_png, read_image, read_pcd, read_yaml,
                            require_key, write_depth_png, write_image, write_pcd, write_yaml)
-from bm2cp.data.types import VEHICLE_CLASSES, AgentFrame, CameraView, DatasetIndex, ScenarioFrame
+from bm2cp.data.opv2v_fields import (MAX_SPEED_KMH, carla_pose, check_principal_point, pinhole_intrinsic,
+                                     rigid_transform, vehicle_fields)
+from bm2cp.data.types import AgentFrame, CameraView, DatasetIndex, ScenarioFrame
 from bm2cp.errors import DataFormatError
-from bm2cp.geometry.poses import carla_matrix, carla_to_matrix, matrix_to_carla, transform_points
+from bm2cp.geometry.poses import carla_matrix, matrix_to_carla, transform_points
 
 SPLITS = ("train", "validate", "test")
 _FLIP_Y = np.diag([1.0, -1.0, 1.0, 1.0])
@@ -42,16 +51,18 @@ _FLIP_Y = np.diag([1.0, -1.0, 1.0, 1.0])
 CV_TO_BODY = np.array([[0.0, 0.0, 1.0, 0.0], [-1.0, 0.0, 0.0, 0.0], [0.0, -1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]])
 #: The same swap in CARLA's left-handed UE4 camera axes (x forward, y right, z up).
 CV_TO_UE4 = _FLIP_Y @ CV_TO_BODY
-_CAMERA_KEY = re.compile(r"^camera(\d+)$")
-
-
-def _is_frame_yaml(p: Path) -> bool:
-    return p.suffix == ".yaml" and p.stem.isdigit() and "additional" not in p.name
+_CAMERA_KEY = re.compile(r"^camera([0-9]{1,4})$")
+# Frame stems and agent folder names: ASCII digits of at most 18, so every id and timestamp fits int64.
+_FRAME_YAML = re.compile(r"^([0-9]{1,18})\.yaml$")
+_SENSOR_FILE = re.compile(r"^([0-9]{1,18})(?:\.pcd|_camera[0-9]{1,4}(?:_depth)?\.png)$")
+_AGENT_FOLDER = re.compile(r"^-?[0-9]{1,18}$")
+_MAX_LISTED = 3
 
 
 def sort_agent_folders(names: list[str]) -> list[str]:
-    """Vehicle folders by name (OpenCOOD's order), then roadside units (negative ids); non-integers dropped."""
-    ids = [n for n in names if re.fullmatch(r"-?\d+", n)]
+    """Vehicle folders by name (OpenCOOD's order), then roadside units (negative ids); names that are not an
+    integer of at most 18 digits are dropped."""
+    ids = [n for n in names if _AGENT_FOLDER.match(n)]
     return sorted(n for n in ids if int(n) >= 0) + sorted((n for n in ids if int(n) < 0), key=lambda n: -int(n))
 
 
@@ -64,18 +75,11 @@ def vehicles_to_boxes(path: Path, vehicles: dict | None, lidar_pose: np.ndarray
         raise DataFormatError(path, f"'vehicles' must be a mapping id -> vehicle, got {type(vehicles).__name__}")
     ids, rows, classes = [], [], []
     for vid, veh in vehicles.items():
-        where = f"vehicles[{vid}]"
-        try:
-            ids.append(int(vid))
-        except (TypeError, ValueError):
-            raise DataFormatError(path, f"vehicle id {vid!r} is not an integer") from None
-        rows.append(np.concatenate([finite_array(path, require_key(path, veh, k, where), (3,), f"{where}.{k}")
-                                    for k in ("location", "center", "angle", "extent")]))
-        cls = veh.get("type", "Car")
-        classes.append(cls if cls in VEHICLE_CLASSES else "Car")
+        ident, row, cls = vehicle_fields(path, vid, veh)
+        ids.append(ident)
+        rows.append(row)
+        classes.append(cls)
     v = np.stack(rows)
-    if (v[:, 9:12] < 0).any():
-        raise DataFormatError(path, "a vehicle has a negative extent")
     centre_world = (v[:, 0:3] + v[:, 3:6]) * np.array([1.0, -1.0, 1.0])  # CARLA -> right-handed
     roll_yaw_pitch = np.radians(v[:, 6:9])
     cy, sy = np.cos(roll_yaw_pitch[:, 1]), np.sin(roll_yaw_pitch[:, 1])
@@ -140,19 +144,64 @@ class OPV2VReader:
         return [int(n) for n in sort_agent_folders([p.name for p in folder.iterdir() if p.is_dir()])]
 
     def agent_timestamps(self, split: str, scenario: str, agent_id: int) -> list[int]:
-        folder = self.root / split / scenario / str(agent_id)
-        return sorted(int(p.stem) for p in folder.iterdir() if _is_frame_yaml(p))
+        return self._agent_listing(split, scenario, agent_id)[0]
+
+    def _agent_listing(self, split: str, scenario: str, agent_id: int) -> tuple[list[int], dict[int, list[str]]]:
+        """(timestamps with a frame YAML, ascending; timestamp -> names of its sensor files) of one agent."""
+        stamps: set[int] = set()
+        sensors: dict[int, list[str]] = {}
+        for p in (self.root / split / scenario / str(agent_id)).iterdir():
+            if m := _FRAME_YAML.match(p.name):
+                stamps.add(int(m.group(1)))
+            elif m := _SENSOR_FILE.match(p.name):
+                sensors.setdefault(int(m.group(1)), []).append(p.name)
+        return sorted(stamps), sensors
+
+    def left_out(self, split: str, scenario: str) -> list[DataFormatError]:
+        """What :meth:`index` leaves out of a scenario, one problem per agent folder: frames with sensor files but
+        no frame YAML (e.g. a deleted YAML, or a write interrupted before the YAML), and frames that the first
+        agent, whose timestamps are the scenario's, lacks."""
+        found: list[DataFormatError] = []
+        ego: tuple[int, set[int]] | None = None
+        for aid in self.agent_ids(split, scenario):
+            folder = self.root / split / scenario / str(aid)
+            stamps, sensors = self._agent_listing(split, scenario, aid)
+            orphans = sorted(set(sensors) - set(stamps))
+            if orphans:
+                names = sorted(sensors[orphans[0]])
+                shown = ", ".join(names[:_MAX_LISTED]) + (", ..." if len(names) > _MAX_LISTED else "")
+                found.append(DataFormatError(folder, f"{len(orphans)} frame(s) have sensor files but no frame YAML "
+                                                     f"and are left out (first: {shown})"))
+            if ego is None:
+                ego = (aid, set(stamps))
+                continue
+            extra = sorted(set(stamps) - ego[1])
+            if extra:
+                found.append(DataFormatError(folder, f"{len(extra)} frame(s) that the first agent ({ego[0]}) lacks "
+                                                     f"are left out (first {extra[0]:06d})"))
+        return found
+
+    def problems(self) -> list[DataFormatError]:
+        """:meth:`left_out` of every scenario of every split."""
+        return [p for split in self.splits() for scenario in self.scenarios(split)
+                for p in self.left_out(split, scenario)]
 
     def index(self) -> DatasetIndex:
-        """Every split, scenario and timestamp on disk (timestamps of each scenario's first agent)."""
+        """Every split, scenario and timestamp on disk (timestamps of each scenario's first agent). What it
+        leaves out is not dropped silently: one warning names the first part and how many there are."""
         timestamps: dict[str, dict[str, list[int]]] = {}
         agents: dict[str, list[int]] = {}
+        left_out: list[DataFormatError] = []
         for split in self.splits():
             timestamps[split] = {}
             for scenario in self.scenarios(split):
                 ids = self.agent_ids(split, scenario)
                 agents[scenario] = ids
                 timestamps[split][scenario] = self.agent_timestamps(split, scenario, ids[0]) if ids else []
+                left_out += self.left_out(split, scenario)
+        if left_out:
+            more = f" ({len(left_out) - 1} more folders)" if len(left_out) > 1 else ""
+            warnings.warn(f"{left_out[0]}{more}; bm2cp check-dataset lists them all", stacklevel=2)
         return DatasetIndex(root=str(self.root), format=self.format, timestamps=timestamps, agents=agents)
 
     def frame_path(self, split: str, scenario: str, agent_id: int, timestamp: int, suffix: str) -> Path:
@@ -187,12 +236,11 @@ class OPV2VReader:
         """One agent's frame; the PCD and camera files are optional (missing sensor -> None)."""
         ypath = self.frame_path(split, scenario, agent_id, timestamp, ".yaml")
         meta = read_yaml(ypath)
-        lidar6 = finite_array(ypath, require_key(ypath, meta, "lidar_pose"), (6,), "lidar_pose")
-        lidar_pose = carla_to_matrix(lidar6)
+        lidar_pose = carla_pose(ypath, require_key(ypath, meta, "lidar_pose"), "lidar_pose")
         vehicle_pose = None
         if meta.get("true_ego_pos") is not None:
-            vehicle_pose = carla_to_matrix(finite_array(ypath, meta["true_ego_pos"], (6,), "true_ego_pos"))
-        speed = float(finite_array(ypath, meta.get("ego_speed", 0.0), (1,), "ego_speed")[0])
+            vehicle_pose = carla_pose(ypath, meta["true_ego_pos"], "true_ego_pos")
+        speed = float(finite_array(ypath, meta.get("ego_speed", 0.0), (1,), "ego_speed", bound=MAX_SPEED_KMH)[0])
         boxes, ids, classes = vehicles_to_boxes(ypath, meta.get("vehicles"), lidar_pose)
         is_rsu = agent_id < 0
 
@@ -225,15 +273,12 @@ class OPV2VReader:
         """(intrinsic 3x3, cam_to_lidar 4x4 OpenCV camera -> our LiDAR frame) of ``camera{i}`` in a frame YAML."""
         key = f"camera{i}"
         calib = require_key(yaml_path, meta, key)
-        intrinsic = finite_array(yaml_path, require_key(yaml_path, calib, "intrinsic", key), (3, 3),
-                                 f"{key}.intrinsic")
-        if intrinsic[0, 0] <= 0 or intrinsic[1, 1] <= 0:
-            raise DataFormatError(yaml_path, f"{key}.intrinsic has a non-positive focal length")
+        intrinsic = pinhole_intrinsic(yaml_path, require_key(yaml_path, calib, "intrinsic", key), f"{key}.intrinsic")
         if calib.get("cords") is not None:
-            cam_world = carla_to_matrix(finite_array(yaml_path, calib["cords"], (6,), f"{key}.cords"))
+            cam_world = carla_pose(yaml_path, calib["cords"], f"{key}.cords")
             return intrinsic, np.linalg.inv(lidar_pose) @ cam_world @ CV_TO_BODY
         if calib.get("extrinsic") is not None:
-            lidar_to_ue4 = finite_array(yaml_path, calib["extrinsic"], (4, 4), f"{key}.extrinsic")
+            lidar_to_ue4 = rigid_transform(yaml_path, calib["extrinsic"], f"{key}.extrinsic")
             return intrinsic, _FLIP_Y @ np.linalg.inv(lidar_to_ue4) @ CV_TO_UE4
         raise DataFormatError(yaml_path, f"{key} has neither 'cords' nor 'extrinsic'")
 
@@ -245,7 +290,8 @@ class OPV2VReader:
         ypath = self.frame_path(split, scenario, agent_id, timestamp, ".yaml")
         intrinsic, cam_to_lidar = self.camera_calibration(ypath, meta, i, lidar_pose)
         depth_path = self.frame_path(split, scenario, agent_id, timestamp, f"_camera{i}_depth.png")
-        image = read_image(image_path)
+        image = read_image(image_path, check_size=lambda hw: check_principal_point(image_path, ypath, f"camera{i}",
+                                                                                   intrinsic, hw))
         depth = read_depth_png(depth_path) if depth_path.is_file() else None
         if depth is not None and depth.shape != image.shape[:2]:
             raise DataFormatError(depth_path, f"depth map {depth.shape} does not match image {image.shape[:2]}")

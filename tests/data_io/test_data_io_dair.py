@@ -124,7 +124,7 @@ def _real_layout(root):
               "TYPE F F F F\nCOUNT 1 1 1 1\nWIDTH 3\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA binary\n")
     pts = np.array([[5, 1, 0, 128], [np.nan, np.nan, np.nan, 0], [7, -1, 0.5, 255]], np.float32)
     (v / "velodyne" / "015344.pcd").write_bytes(header.encode() + pts.tobytes())
-    write_image(v / "image" / "015344.jpg", np.full((9, 16, 3), 128, np.uint8))
+    write_image(v / "image" / "015344.jpg", np.full((1080, 1920, 3), 128, np.uint8))  # DAIR's size, as cam_K
     # A 4 x 2 x 1.5 m car centred at world (20, 3, 1), heading +x, corners listed in DAIR's own (other) order.
     cx, cy, cz, hl, hw, hh = 20.0, 3.0, 1.0, 2.0, 1.0, 0.75
     corners = [[cx + sx * hl, cy + sy * hw, cz + sz * hh] for sz in (-1, 1) for sx, sy in
@@ -165,7 +165,7 @@ def test_hand_written_dair_frame(tmp_path):
     assert inf.points is None and inf.cameras is None  # its files are absent
     cam = veh.cameras[0]
     np.testing.assert_allclose(cam.cam_to_lidar[:3, :3], CV)
-    assert cam.image.shape == (9, 16, 3) and cam.intrinsic[1, 2] == 540
+    assert cam.image.shape == (1080, 1920, 3) and cam.intrinsic[1, 2] == 540
 
 
 @pytest.mark.parametrize("target,content,words", [
@@ -181,7 +181,7 @@ def test_hand_written_dair_frame(tmp_path):
     ("vehicle-side/calib/camera_intrinsic/015344.json", '{"cam_K": [1, 0, 0, 0, 1, 0]}', "shape"),
     ("cooperative/label_world/015344.json", '[{"type": "Car", "world_8_points": [[0, 0, 0]]}]', "shape"),
     ("cooperative/label_world/015344.json", '[{"world_8_points": []}]', "missing key 'type'"),
-    ("train.json", '["015344", "x"]', "not a number"),
+    ("train.json", '["015344", "x"]', "item 1 must be a non-negative integer or a string of digits, got 'x'"),
 ])
 def test_bad_dair_files(tmp_path, target, content, words):
     _real_layout(tmp_path)
@@ -193,12 +193,15 @@ def test_bad_dair_files(tmp_path, target, content, words):
     assert words in info.value.problem, info.value.problem
 
 
-def test_bad_records_are_listed_not_fatal(tmp_path):
+def test_bad_records_are_errors_or_listed(tmp_path):
     _real_layout(tmp_path)
     info = tmp_path / "cooperative" / "data_info.json"
     records = read_json(info) + [{"vehicle_pointcloud_path": "vehicle-side/velodyne/abc.pcd"}]
     info.write_text(json.dumps(records))
-    reader = DAIRReader(tmp_path)
+    with pytest.raises(DataFormatError, match="missing key 'infrastructure_pointcloud_path' in record 1") as exc:
+        DAIRReader(tmp_path)  # strict (training, evaluation): never a frame dropped silently
+    assert exc.value.path == info
+    reader = DAIRReader(tmp_path, strict=False)  # check-dataset: skipped and listed
     assert len(reader.record_problems) == 1 and "missing key" in reader.record_problems[0].problem
     assert reader.index().timestamps["train"] == {"015344": [15344]}
     with pytest.raises(DataFormatError, match="no cooperative frame"):

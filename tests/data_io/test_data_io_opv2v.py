@@ -161,7 +161,7 @@ def _opencda_folder(root):
     folder.mkdir(parents=True)
     (folder / "000069.yaml").write_text(OPENCDA_YAML)
     (folder / "000069_additional.yaml").write_text("this: [is, skipped\n")
-    write_image(folder / "000069_camera0.png", np.zeros((6, 8, 3), np.uint8))
+    write_image(folder / "000069_camera0.png", np.zeros((600, 800, 3), np.uint8))  # OPV2V's size, cx = 400
     pts = np.array([[10.0, 2.0, 0.0, 0.2], [0.5, 0.3, -1.0, 0.9], [-30.0, -4.0, 0.5, 1.0]], np.float32)
     write_pcd(folder / "000069.pcd", pts, encoding="ascii", intensity_field="rgb")
     return folder
@@ -256,3 +256,86 @@ def test_v2xset_five_digit_stems(tmp_path):
     assert reader.index().timestamps == {"train": {SCEN: [69]}}
     agent = reader.load("train", SCEN, 69).agents[641]
     assert len(agent.points) == 2 and [c.name for c in agent.cameras] == ["camera0"]
+
+
+# ------------------------------------------------------------------ hostile values (issue #15)
+_BOMB = "a0: &a0 [x, x, x, x, x, x, x, x, x]\n" + "".join(
+    f"a{i}: &a{i} [{', '.join([f'*a{i - 1}'] * 9)}]\n" for i in range(1, 9))
+_POSE = "lidar_pose: !!python/tuple [100.0, 50.0, 2.0, 0.0, 90.0, 0.0]"
+_EXTENT = "    extent: [2.2, 0.9, 0.75]"
+_INTRINSIC = ("  intrinsic:\n  - [335.639852470912, 0.0, 400.0]\n  - [0.0, 335.639852470912, 300.0]\n"
+              "  - [0.0, 0.0, 1.0]\n")
+
+
+@pytest.mark.parametrize("old,new,words", [
+    (_POSE, "lidar_pose: [" + "9" * 400 + ", 50.0, 2.0, 0.0, 90.0, 0.0]", "lidar_pose holds an integer of about"),
+    (_POSE, "lidar_pose: [100.0, 5.0e+6, 2.0, 0.0, 90.0, 0.0]", "lidar_pose position"),
+    (_POSE, "lidar_pose: [100.0, 50.0, 2.0, 0.0, 1.0e+5, 0.0]", "lidar_pose angles"),
+    ("true_ego_pos: [100.0,", "true_ego_pos: [1.0e+300,", "true_ego_pos position"),
+    ("ego_speed: 18.49", "ego_speed: 1.0e+9", "ego_speed holds 1e+09, beyond"),
+    ("cords: [100.5, 50.0, 3.5, 0.0, 90.0, 0.0]", "cords: [100.5, 50.0, 3.5e+7, 0.0, 90.0, 0.0]",
+     "camera0.cords position"),
+    ("  - [335.639852470912, 0.0, 400.0]", "  - [1.0e+200, 0.0, 400.0]", "camera0.intrinsic holds 1e+200"),
+    ("  - [0.0, 0.0, 1.0]\ncamera1", "  - [0.0, 0.0, 0.0]\ncamera1", "camera0.intrinsic is not a pinhole matrix"),
+    ("  cords: [100.5, 50.0, 3.5, 0.0, 90.0, 0.0]\n  extrinsic:\n  - [1.0, 0.0, 0.0, 0.0]",
+     "  extrinsic:\n  - [0.0, 0.0, 0.0, 0.0]", "camera0.extrinsic is not a rigid transform"),
+    ("  650:", "  " + "1" * 30 + ":", "id 111111111111111111111111111111 does not fit a 64-bit integer"),
+    ("  650:", "  true:", "vehicle id True is not an integer"),
+    ("  650:", "  650.5:", "vehicle id 650.5 is not an integer"),
+    (_EXTENT, "    extent: [1e308, 0.9, 0.75]", "vehicles[641].extent holds 1e+308, beyond the plausible range +-25"),
+    (_EXTENT, "    extent: [0.0, 0.0, 0.0]", "vehicles[641].extent [0.0, 0.0, 0.0]: half sizes must be > 0"),
+    (_EXTENT, "    extent: [2.2, -0.9, 0.75]", "half sizes must be > 0"),
+    ("    location: [98.0, 60.0, 0.0]", "    location: [98.0, 6.0e+6, 0.0]", "vehicles[641].location holds 6e+06"),
+    ("    speed: 20.1\n", "    speed: 20.1\n    type: [Car, {a: 1}]\n",
+     "vehicles[641].type must be a class name (a string), got ['Car', {'a': 1}]"),
+    (_EXTENT, "    extent: *a8", "alias bomb"),
+    (_INTRINSIC, "  intrinsic: *a8\n", "alias bomb"),
+])
+def test_implausible_or_hostile_values_are_clear_errors(tmp_path, old, new, words):
+    folder = _opencda_folder(tmp_path)
+    assert old in OPENCDA_YAML
+    (folder / "000069.yaml").write_text((_BOMB if "*a8" in new else "") + OPENCDA_YAML.replace(old, new, 1))
+    with pytest.raises(DataFormatError) as info:
+        OPV2VReader(tmp_path).load("train", SCEN, 69)
+    assert info.value.path == folder / "000069.yaml"
+    assert words in info.value.problem, info.value.problem
+    assert "\n" not in str(info.value) and len(str(info.value)) < 400
+
+
+def test_image_size_must_match_the_intrinsics(tmp_path):
+    folder = _opencda_folder(tmp_path)
+    text = OPENCDA_YAML.replace("400.0]", "128.0]").replace("300.0]", "96.0]")  # intrinsics of 256x192 images
+    (folder / "000069.yaml").write_text(text)
+    write_image(folder / "000069_camera0.png", np.zeros((384, 512, 3), np.uint8))
+    with pytest.raises(DataFormatError) as info:
+        OPV2VReader(tmp_path).load("train", SCEN, 69)
+    assert info.value.path == folder / "000069_camera0.png"
+    assert "image is 512x384 but camera0.intrinsic in 000069.yaml puts the principal point at (128, 96)" \
+        in info.value.problem
+    write_image(folder / "000069_camera0.png", np.zeros((192, 256, 3), np.uint8))
+    assert OPV2VReader(tmp_path).load("train", SCEN, 69).agents[641].cameras[0].image.shape == (192, 256, 3)
+
+
+def test_frames_left_out_are_warned_about_and_listed(tmp_path):
+    rng = np.random.default_rng(0)
+    writer = OPV2VWriter(tmp_path, pcd_encoding="binary")
+    for t in (0, 1):
+        writer.write_frame(ScenarioFrame(SCEN, t, {1: _agent(1, rng, cameras=1), 2: _agent(2, rng, cameras=0)},
+                                         "test"))
+    ego = tmp_path / "test" / SCEN / "1"
+    (ego / "000001.yaml").unlink()  # the ego's YAML is gone, its PCD and PNGs remain
+    reader = OPV2VReader(tmp_path)
+    with pytest.warns(UserWarning, match="1 frame\\(s\\) have sensor files but no frame YAML"):
+        index = reader.index()
+    assert index.timestamps == {"test": {SCEN: [0]}}
+    problems = [(p.path.name, p.problem) for p in reader.problems()]
+    assert problems == [("1", "1 frame(s) have sensor files but no frame YAML and are left out (first: "
+                              "000001.pcd, 000001_camera0.png, 000001_camera0_depth.png)"),
+                        ("2", "1 frame(s) that the first agent (1) lacks are left out (first 000001)")]
+
+
+def test_folder_and_file_names_beyond_int64_are_not_ids(tmp_path):
+    assert sort_agent_folders(["1" * 19, "12", "-" + "3" * 19, "\u0663"]) == ["12"]
+    folder = _opencda_folder(tmp_path)
+    (folder / ("1" * 19 + ".yaml")).write_text(OPENCDA_YAML)
+    assert OPV2VReader(tmp_path).agent_timestamps("train", SCEN, 641) == [69]

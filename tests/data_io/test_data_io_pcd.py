@@ -169,3 +169,68 @@ def test_atomic_write_leaves_no_temp_and_keeps_old_file(tmp_path):
         write_pcd(p, np.zeros((3, 2)), encoding="binary")
     assert p.read_bytes() == before
     assert sorted(x.name for x in tmp_path.iterdir()) == ["k.pcd"]
+
+
+# ------------------------------------------------------------------ hostile headers and bodies (issue #15)
+def _cloud(tmp_path, n: int = 40) -> tuple:
+    """A valid binary x y z intensity cloud: (path, header bytes, body bytes)."""
+    p = tmp_path / "f.pcd"
+    write_pcd(p, _points(n), encoding="binary", intensity_field="intensity")
+    raw = p.read_bytes()
+    cut = raw.index(b"DATA binary\n") + len(b"DATA binary\n")
+    return p, raw[:cut], raw[cut:]
+
+
+def test_huge_count_is_a_clear_error(tmp_path):
+    p, header, body = _cloud(tmp_path)
+    p.write_bytes(header.replace(b"COUNT 1 1 1 1", b"COUNT 1 1 1 99999999999999999") + body)
+    _expect(p, "COUNT", "99999999999999999")
+    p.write_bytes(header.replace(b"COUNT 1 1 1 1", b"COUNT 1 1 1 0") + body)
+    _expect(p, "COUNT")
+
+
+def test_random_body_under_a_valid_header_is_refused(tmp_path):
+    p, header, body = _cloud(tmp_path, 500)
+    p.write_bytes(header + np.random.default_rng(0).bytes(len(body)))
+    _expect(p, "beyond +-10000 m")
+
+
+def test_implausible_coordinates_are_refused(tmp_path):
+    pts = _points(20)
+    pts[3, 0] = 3e38
+    write_pcd(tmp_path / "a.pcd", pts, encoding="binary")
+    err = _expect(tmp_path / "a.pcd", "1 of 20 points", "beyond +-10000 m", "3e+38")
+    assert "\n" not in str(err)
+    pts[3, 0] = 9999.0  # within the bound: kept
+    write_pcd(tmp_path / "a.pcd", pts, encoding="ascii")
+    assert read_pcd(tmp_path / "a.pcd")[3, 0] == 9999.0
+    # Beyond float32 in ASCII or in a float64 field: refused as implausible, not dropped as infinite.
+    (tmp_path / "b.pcd").write_bytes(_header("x y z", "4 4 4", "F F F", 2, "ascii") + b"1 2 3\n1e39 0 0\n")
+    _expect(tmp_path / "b.pcd", "1 of 2 points", "1e+39")
+    rec = np.array([(1.0, 2.0, 3.0), (1e300, 0.0, 0.0)], dtype=[("x", "<f8"), ("y", "<f8"), ("z", "<f8")])
+    (tmp_path / "c.pcd").write_bytes(_header("x y z", "8 8 8", "F F F", 2, "binary") + rec.tobytes())
+    _expect(tmp_path / "c.pcd", "1 of 2 points", "1e+300")
+
+
+@pytest.mark.parametrize("encoding", ["binary", "ascii"])
+def test_body_must_match_the_header_exactly(tmp_path, encoding):
+    p = tmp_path / "h.pcd"
+    write_pcd(p, _points(40), encoding=encoding)
+    raw = p.read_bytes()
+    p.write_bytes(raw.replace(b"WIDTH 40", b"WIDTH 20").replace(b"POINTS 40", b"POINTS 20"))  # trailing data
+    _expect(p, "more than" if encoding == "binary" else "expected POINTS 20")
+    p.write_bytes(raw + b"\0" * 16)  # one point's worth of bytes appended
+    if encoding == "binary":
+        _expect(p, "16 bytes more than POINTS 40")
+
+
+def test_header_integers_must_be_plain_ascii(tmp_path):
+    p, header, body = _cloud(tmp_path)
+    p.write_bytes(header.replace(b"WIDTH 40", "WIDTH \u0664\u0660".encode()) + body)  # Arabic-Indic "40"
+    _expect(p, "not ASCII")
+    p.write_bytes(header.replace(b"WIDTH 40", b"WIDTH 4_0") + body)
+    _expect(p, "non-integer")
+    p.write_bytes(header.replace(b"WIDTH 40", b"WIDTH -40").replace(b"HEIGHT 1", b"HEIGHT -1") + body)
+    _expect(p, "negative")
+    p.write_bytes(header.replace(b"WIDTH 40\n", b"").replace(b"POINTS 40\n", b"") + body)
+    _expect(p, "neither POINTS nor WIDTH")

@@ -9,12 +9,14 @@ Modules: :mod:`.files` (atomic writes), :mod:`.pcd`, :mod:`.images` (RGB and dep
 """
 
 from bm2cp.data.io.files import atomic_write_bytes, read_bytes
-from bm2cp.data.io.images import DEPTH_SCALE, read_depth_png, read_image, write_depth_png, write_image
-from bm2cp.data.io.pcd import EGO_CAR_BOX, normalise_intensity, read_pcd, write_pcd
-from bm2cp.data.io.structured import finite_array, read_json, read_yaml, require_key, to_plain, write_json, write_yaml
+from bm2cp.data.io.images import DEPTH_SCALE, image_size, read_depth_png, read_image, write_depth_png, write_image
+from bm2cp.data.io.pcd import EGO_CAR_BOX, MAX_POINT_COORD_M, normalise_intensity, read_pcd, write_pcd
+from bm2cp.data.io.structured import (finite_array, read_json, read_yaml, require_key, short_repr, to_plain, write_json,
+                                      write_yaml, yaml_problem)
 
 __all__ = [
-    "DEPTH_SCALE", "EGO_CAR_BOX", "atomic_write_bytes", "finite_array", "normalise_intensity", "read_bytes",
-    "read_depth_png", "read_image", "read_json", "read_pcd", "read_yaml", "require_key", "to_plain",
-    "write_depth_png", "write_image", "write_json", "write_pcd", "write_yaml",
+    "DEPTH_SCALE", "EGO_CAR_BOX", "MAX_POINT_COORD_M", "atomic_write_bytes", "finite_array", "image_size",
+    "normalise_intensity", "read_bytes", "read_depth_png", "read_image", "read_json", "read_pcd", "read_yaml",
+    "require_key", "short_repr", "to_plain", "write_depth_png", "write_image", "write_json", "write_pcd",
+    "write_yaml", "yaml_problem",
 ]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import io
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -12,20 +13,47 @@ from bm2cp.data.io.files import atomic_write_bytes, read_bytes
 from bm2cp.errors import DataFormatError
 
 
-def _open_image(path: Path) -> Image.Image:
+#: Checks an image's (H, W), read from its header before decoding; raises DataFormatError on a mismatch.
+SizeCheck = Callable[[tuple[int, int]], None]
+_IMAGE_ERRORS = (UnidentifiedImageError, OSError, SyntaxError, ValueError, Image.DecompressionBombError)
+
+
+def _why(exc: BaseException) -> str:
+    return " ".join(str(exc).split())[:200]  # one line, bounded
+
+
+def _open_image(path: Path, check_size: SizeCheck | None = None) -> Image.Image:
     data = read_bytes(path)
     try:
         img = Image.open(io.BytesIO(data))
+    except _IMAGE_ERRORS as exc:
+        raise DataFormatError(path, f"corrupt or truncated image: {_why(exc)}") from None
+    if check_size is not None:
+        check_size((img.height, img.width))  # before decoding: a wrong size costs no decode
+    try:
         img.load()  # decode now: a truncated or corrupt file fails here, not later in a worker
         return img
-    except (UnidentifiedImageError, OSError, SyntaxError, ValueError, Image.DecompressionBombError) as exc:
-        raise DataFormatError(path, f"corrupt or truncated image: {exc}") from None
+    except _IMAGE_ERRORS as exc:
+        raise DataFormatError(path, f"corrupt or truncated image: {_why(exc)}") from None
 
 
-def read_image(path: str | Path) -> np.ndarray:
-    """Read a PNG/JPG -> (H, W, 3) uint8 RGB (greyscale and RGBA are converted)."""
+def image_size(path: str | Path) -> tuple[int, int]:
+    """(H, W) of a PNG/JPG from its header alone (only the first bytes are read, nothing is decoded)."""
     path = Path(path)
-    img = _open_image(path)
+    if not path.is_file():
+        read_bytes(path)  # the same "file not found" / "is a folder" errors as the readers
+    try:
+        with Image.open(path) as img:
+            return img.height, img.width
+    except _IMAGE_ERRORS as exc:
+        raise DataFormatError(path, f"corrupt image header: {_why(exc)}") from None
+
+
+def read_image(path: str | Path, *, check_size: SizeCheck | None = None) -> np.ndarray:
+    """Read a PNG/JPG -> (H, W, 3) uint8 RGB (greyscale and RGBA are converted). ``check_size`` is called with
+    the (H, W) of the header before decoding (e.g. to compare it with the camera's intrinsics)."""
+    path = Path(path)
+    img = _open_image(path, check_size)
     return np.asarray(img.convert("RGB"), dtype=np.uint8).copy()
 
 

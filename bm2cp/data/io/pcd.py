@@ -10,11 +10,14 @@ decompression is a sequential byte loop that cannot be vectorised in numpy (conv
   the intensity into the red channel, so intensity = R / 255 (what OpenCOOD reads as ``colors[:, 0]``);
 - none of them: intensity 0.
 
-Points with a NaN or infinite coordinate or intensity are dropped.
+Points with a NaN or infinite coordinate or intensity are dropped. The body must match the header exactly
+(a binary body of ``POINTS x`` point size bytes, an ASCII body of ``POINTS x`` columns numbers), and every
+finite coordinate must lie within :data:`MAX_POINT_COORD_M`.
 """
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -26,6 +29,13 @@ _PCD_KEYS = ("VERSION", "FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "V
 _PCD_TYPES = {("F", 4): "f4", ("F", 8): "f8", ("I", 1): "i1", ("I", 2): "i2", ("I", 4): "i4", ("I", 8): "i8",
               ("U", 1): "u1", ("U", 2): "u2", ("U", 4): "u4", ("U", 8): "u8"}
 _MAX_HEADER_BYTES = 1 << 16
+#: Largest COUNT of one field: the longest descriptors PCL stores in a field are far shorter (VFH 308, ESF 640).
+_MAX_COUNT = 4096
+_HEADER_INT = re.compile(r"-?[0-9]{1,19}")  # ASCII digits only; int() would also take '1_0' or other scripts
+#: Largest plausible |coordinate| of a point (metres, in the sensor frame). Automotive LiDARs reach a few
+#: hundred metres (Velodyne / Hesai datasheets: <= 250 m; CARLA's OPV2V LiDAR 120 m); 1e4 m leaves ample room
+#: and still catches garbage bytes read as floats (e.g. 3e38).
+MAX_POINT_COORD_M = 1e4
 # The part of the vehicle a LiDAR at the roof sees of itself never carries information.
 EGO_CAR_BOX = (-1.95, 2.95, -1.1, 1.1)
 
@@ -84,33 +94,48 @@ def _pcd_layout(path: Path, header: dict[str, list[str]]) -> tuple[np.dtype, int
         raise DataFormatError(path, f"PCD header has {len(fields)} FIELDS but {len(sizes)} SIZE, "
                                     f"{len(types)} TYPE and {len(counts)} COUNT entries")
     try:
-        sizes_i = [int(s) for s in sizes]
-        counts_i = [int(c) for c in counts]
-        width = int(header.get("WIDTH", ["-1"])[0])
-        height = int(header.get("HEIGHT", ["1"])[0])
-        points = int(header["POINTS"][0]) if "POINTS" in header else width * height
+        sizes_i = [_header_int(s) for s in sizes]
+        counts_i = [_header_int(c) for c in counts]
+        width = _header_int(header["WIDTH"][0]) if "WIDTH" in header else None
+        height = _header_int(header.get("HEIGHT", ["1"])[0])
+        points = _header_int(header["POINTS"][0]) if "POINTS" in header else (width or 0) * height
     except (ValueError, IndexError):
         raise DataFormatError(path, "PCD header has a non-integer SIZE, COUNT, WIDTH, HEIGHT or POINTS") from None
-    if points < 0 or any(c < 1 for c in counts_i):
-        raise DataFormatError(path, "PCD header has a negative POINTS or a COUNT below 1")
-    if width >= 0 and width * height != points:
+    if "POINTS" not in header and width is None:
+        raise DataFormatError(path, "PCD header has neither POINTS nor WIDTH")
+    if points < 0 or height < 0 or (width is not None and width < 0):
+        raise DataFormatError(path, "PCD header has a negative POINTS, WIDTH or HEIGHT")
+    bad = next((c for c in counts_i if not 1 <= c <= _MAX_COUNT), None)
+    if bad is not None:
+        raise DataFormatError(path, f"PCD header COUNT must be between 1 and {_MAX_COUNT}, got {bad}")
+    if width is not None and width * height != points:
         raise DataFormatError(path, f"PCD header WIDTH x HEIGHT = {width} x {height} != POINTS {points}")
     for name in ("x", "y", "z"):
         if name not in fields:
-            raise DataFormatError(path, f"PCD has no '{name}' field (fields: {' '.join(fields)})")
+            raise DataFormatError(path, f"PCD has no '{name}' field (fields: {' '.join(fields)[:80]})")
     descr = []
     seen: set[str] = set()
     for k, (name, size, kind, count) in enumerate(zip(fields, sizes_i, types, counts_i)):
         code = _PCD_TYPES.get((kind.upper(), size))
         if code is None:
-            raise DataFormatError(path, f"PCD field {name!r} has unsupported TYPE {kind} SIZE {size}")
+            raise DataFormatError(path, f"PCD field {name[:40]!r} has unsupported TYPE {kind[:8]} SIZE {size}")
         unique = name if name not in seen and name != "_" else f"_pad{k}"
         seen.add(unique)
         descr.append((unique, "<" + code, (count,)) if count > 1 else (unique, "<" + code))
     encoding = header["DATA"][0].lower() if header["DATA"] else ""
     if encoding not in ("ascii", "binary", "binary_compressed"):
-        raise DataFormatError(path, f"PCD DATA {encoding!r} is not ascii, binary or binary_compressed")
-    return np.dtype(descr), points, encoding
+        raise DataFormatError(path, f"PCD DATA {encoding[:40]!r} is not ascii, binary or binary_compressed")
+    try:
+        dtype = np.dtype(descr)
+    except (TypeError, ValueError):
+        raise DataFormatError(path, "PCD header describes a point layout numpy cannot hold") from None
+    return dtype, points, encoding
+
+
+def _header_int(token: str) -> int:
+    if not _HEADER_INT.fullmatch(token):
+        raise ValueError(token)
+    return int(token)
 
 
 def _ascii_records(path: Path, body: bytes, dtype: np.dtype, points: int) -> np.ndarray:
@@ -141,7 +166,8 @@ def _ascii_records(path: Path, body: bytes, dtype: np.dtype, points: int) -> np.
         base = dtype[name].base
         values = table[:, col:col + width].reshape((points,) + dtype[name].shape)
         if base.kind == "f":
-            out[name] = values
+            with np.errstate(over="ignore"):  # beyond float32 -> inf: a non-finite value, dropped with its point
+                out[name] = values
         else:
             # Integers stay exact through float64 up to 2**53; non-finite ones are garbage.
             if not np.isfinite(values).all():
@@ -149,6 +175,13 @@ def _ascii_records(path: Path, body: bytes, dtype: np.dtype, points: int) -> np.
             out[name] = values.astype(base)
         col += width
     return out
+
+
+def _wide_xyz(dtype: np.dtype) -> np.dtype:
+    """``dtype`` with float ``x``, ``y``, ``z`` widened to float64: an ASCII coordinate beyond float32 stays finite
+    and is refused as implausible instead of being dropped as infinite."""
+    return np.dtype([(n, np.dtype(("<f8", dtype[n].shape)) if n in ("x", "y", "z") and dtype[n].base.kind == "f"
+                      else dtype[n]) for n in dtype.names])
 
 
 def _decode_intensity(records: np.ndarray) -> np.ndarray:
@@ -182,17 +215,36 @@ def read_pcd(path: str | Path) -> np.ndarray:
         if len(body) < need:
             raise DataFormatError(path, f"binary PCD data is truncated: {len(body)} bytes for POINTS {points} "
                                         f"x {dtype.itemsize} bytes = {need}")
+        if len(body) > need:
+            raise DataFormatError(path, f"binary PCD data has {len(body) - need} bytes more than POINTS {points} "
+                                        f"x {dtype.itemsize} bytes = {need} (POINTS / WIDTH too small?)")
         records = np.frombuffer(body, dtype=dtype, count=points)
     else:
-        records = _ascii_records(path, body, dtype, points)
-    out = np.empty((points, 4), dtype=np.float32)
-    for k, name in enumerate(("x", "y", "z")):
-        col = records[name]
-        out[:, k] = col if col.ndim == 1 else col[:, 0]
-    out[:, 3] = _decode_intensity(records)
-    with np.errstate(invalid="ignore"):
-        keep = np.isfinite(out).all(axis=1)
-    return out if keep.all() else out[keep]
+        records = _ascii_records(path, body, _wide_xyz(dtype), points)
+    cols = []  # x, y, z in float64 (or the file's integers): nothing overflows here
+    with np.errstate(invalid="ignore"):  # signalling NaNs in a float32 body raise the flag when widened
+        for name in ("x", "y", "z"):
+            col = records[name]
+            cols.append((col if col.ndim == 1 else col[:, 0]).astype(np.float64))
+        intensity = _decode_intensity(records)
+    keep = np.isfinite(intensity)
+    for col in cols:
+        keep &= np.isfinite(col)
+    whole = bool(keep.all())  # the usual case: no masking, no copies
+    far = np.zeros(points, dtype=bool)
+    for col in cols:
+        reach = np.abs(col if whole else np.where(keep, col, 0.0))
+        if reach.max(initial=0.0) > MAX_POINT_COORD_M:
+            far |= reach > MAX_POINT_COORD_M
+    if far.any():
+        worst = max(float(np.abs(np.where(far, c, 0.0)).max()) for c in cols)
+        raise DataFormatError(path, f"{int(far.sum())} of {int(keep.sum())} points lie beyond "
+                                    f"+-{MAX_POINT_COORD_M:g} m (largest |coordinate| {worst:.3g}): corrupt data, "
+                                    "or not metres")
+    out = np.empty((points if whole else int(keep.sum()), 4), dtype=np.float32)
+    for k, col in enumerate(cols + [intensity]):
+        out[:, k] = col if whole else col[keep]
+    return out
 
 
 def write_pcd(path: str | Path, points: np.ndarray, *, encoding: str = "ascii",

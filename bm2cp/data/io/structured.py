@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import re
+import reprlib
 from pathlib import Path
 from typing import Any
 
@@ -16,6 +17,15 @@ from bm2cp.errors import DataFormatError
 
 _YAML_BASE = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 _YAML_DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+#: Most nodes a YAML document may hold once its aliases are expanded. An OPV2V frame YAML holds a few thousand
+#: (a few hundred vehicles of ~25 nodes); a 10 KB "billion laughs" alias bomb expands to billions, which numpy,
+#: str() or any walk of the value would pay for in time and memory.
+MAX_YAML_NODES = 1_000_000
+#: Deepest nesting accepted (OPV2V frames nest 4 levels: vehicles / id / key / list); the constructor recurses.
+MAX_YAML_DEPTH = 64
+_REPR = reprlib.Repr()
+_REPR.maxlevel, _REPR.maxlist, _REPR.maxtuple, _REPR.maxdict = 3, 4, 4, 4
+_REPR.maxstring, _REPR.maxlong, _REPR.maxother = 40, 40, 40
 
 
 class _DatasetYamlLoader(_YAML_BASE):  # type: ignore[misc, valid-type]
@@ -34,7 +44,9 @@ def _construct_python(loader: yaml.SafeLoader, suffix: str, node: yaml.Node) -> 
     if suffix.startswith("object/apply:numpy") and suffix.endswith(".dtype"):
         args = loader.construct_mapping(node, deep=True).get("args") if isinstance(node, yaml.MappingNode) \
             else loader.construct_sequence(node, deep=True)
-        return np.dtype(str(args[0]))
+        if not (isinstance(args, list) and args and isinstance(args[0], str)):
+            raise yaml.constructor.ConstructorError(None, None, "malformed numpy dtype", node.start_mark)
+        return np.dtype(args[0])
     if suffix.startswith("object/apply:numpy") and suffix.endswith("multiarray.scalar"):
         args = loader.construct_sequence(node, deep=True) if isinstance(node, yaml.SequenceNode) \
             else loader.construct_mapping(node, deep=True).get("args")
@@ -58,31 +70,111 @@ _DatasetYamlLoader.add_implicit_resolver(
     list("-+0123456789."))
 
 
+def short_repr(value: Any) -> str:
+    """A bounded repr for error messages: a few items per level, a few levels, long strings and ints clipped,
+    so a huge (or alias-expanded) value is never turned into text in full."""
+    return _one_line(_REPR.repr(value), 120)
+
+
+def yaml_problem(exc: yaml.YAMLError) -> str:
+    """One line for a PyYAML error: ``bad YAML at line L, column C: problem (context)`` (PyYAML's own message
+    spans several lines and repeats the stream name)."""
+    if isinstance(exc, yaml.reader.ReaderError):
+        char = exc.character if isinstance(exc.character, int) else ord(exc.character or "\0")
+        return f"bad YAML at byte {exc.position}: {exc.reason} (character #x{char:04x})"
+    cmark = getattr(exc, "context_mark", None)
+    mark = getattr(exc, "problem_mark", None) or cmark
+    problem, context = getattr(exc, "problem", None), getattr(exc, "context", None)
+    text = str(problem or context or exc)
+    if problem and context:
+        elsewhere = cmark is not None and (cmark.line, cmark.column) != (mark.line, mark.column)
+        text += f" ({context}" + (f" at line {cmark.line + 1}, column {cmark.column + 1})" if elsewhere else ")")
+    where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+    return f"bad YAML{where}: {_one_line(text)}"
+
+
+def _one_line(text: str, limit: int = 200) -> str:
+    text = " ".join(text.split())
+    return text if len(text) <= limit else text[:limit] + "..."
+
+
+def _mark(node: yaml.Node) -> str:
+    return f"line {node.start_mark.line + 1}, column {node.start_mark.column + 1}"
+
+
+def _check_expansion(path: Path, root: yaml.Node) -> None:
+    """Refuse a composed document whose aliases expand it beyond :data:`MAX_YAML_NODES` nodes, that nests
+    deeper than :data:`MAX_YAML_DEPTH` or that contains itself. Each distinct node is visited once (sizes are
+    memoised), so the check costs the size of the text, not of the expansion."""
+    sizes: dict[int, int] = {}
+    open_nodes: set[int] = set()
+
+    def walk(node: yaml.Node, depth: int, key: str) -> int:
+        if isinstance(node, yaml.ScalarNode):
+            return 1
+        ident = id(node)
+        if ident in sizes:
+            return sizes[ident]
+        where = f" (under key {key})" if key else ""
+        if ident in open_nodes:
+            raise DataFormatError(path, f"bad YAML at {_mark(node)}{where}: an alias refers to a value that "
+                                        "contains it (a recursive value)")
+        if depth > MAX_YAML_DEPTH:
+            raise DataFormatError(path, f"bad YAML at {_mark(node)}{where}: nested deeper than {MAX_YAML_DEPTH} "
+                                        "levels")
+        open_nodes.add(ident)
+        pairs = node.value if isinstance(node, yaml.MappingNode) else [(None, v) for v in node.value]
+        total = 1
+        for knode, vnode in pairs:
+            child_key = key
+            if knode is not None:
+                total += walk(knode, depth + 1, key)
+                label = _one_line(str(knode.value), 40) if isinstance(knode, yaml.ScalarNode) else "?"
+                child_key = f"{key}.{label}" if key else label
+            total += walk(vnode, depth + 1, child_key)
+            if total > MAX_YAML_NODES:
+                raise DataFormatError(path, f"bad YAML at {_mark(node)}{where}: its aliases expand to more than "
+                                            f"{MAX_YAML_NODES:,} values (an alias bomb); refused")
+        open_nodes.discard(ident)
+        sizes[ident] = total
+        return total
+
+    walk(root, 0, "")
+
+
 def read_yaml(path: str | Path) -> dict:
-    """Read a YAML mapping safely (see :class:`_DatasetYamlLoader`); an empty or non-mapping file is an error."""
+    """Read a YAML mapping safely (see :class:`_DatasetYamlLoader`); an empty or non-mapping file, an alias bomb
+    or a too deep nesting is an error (one line naming the file, the line and column)."""
     path = Path(path)
     text = read_bytes(path)
+    loader = _DatasetYamlLoader(text)
     try:
-        data = yaml.load(text, Loader=_DatasetYamlLoader)  # noqa: S506 - a SafeLoader subclass
+        node = loader.get_single_node()
+        if node is not None:
+            _check_expansion(path, node)  # before anything walks the value (constructor, numpy, str())
+        data = loader.construct_document(node) if node is not None else None
     except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" (line {mark.line + 1})" if mark is not None else ""
-        raise DataFormatError(path, f"bad YAML{where}: {getattr(exc, 'problem', None) or exc}") from None
-    except (ValueError, TypeError) as exc:
-        raise DataFormatError(path, f"bad YAML value: {exc}") from None
+        raise DataFormatError(path, yaml_problem(exc)) from None
+    except (ValueError, TypeError, OverflowError) as exc:
+        raise DataFormatError(path, f"bad YAML value: {_one_line(str(exc))}") from None
+    finally:
+        loader.dispose()
     if not isinstance(data, dict):
         raise DataFormatError(path, f"YAML must hold a mapping, got {type(data).__name__}")
     return data
 
 
 def read_json(path: str | Path) -> Any:
-    """Read a JSON file (any top-level type)."""
+    """Read a JSON file (any top-level type); a syntax error, non-UTF-8 text, an integer of more digits than
+    Python converts, or a too deep nesting is a DataFormatError."""
     path = Path(path)
     text = read_bytes(path)
     try:
         return json.loads(text)
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise DataFormatError(path, f"bad JSON: {exc}") from None
+    except (ValueError, UnicodeDecodeError) as exc:  # JSONDecodeError is a ValueError, so is the digit limit
+        raise DataFormatError(path, f"bad JSON: {_one_line(str(exc))}") from None
+    except RecursionError:
+        raise DataFormatError(path, "bad JSON: nested too deeply") from None
 
 
 def to_plain(data: Any) -> Any:
@@ -112,20 +204,61 @@ def write_json(path: str | Path, data: Any, *, indent: int | None = 2) -> None:
     atomic_write_bytes(Path(path), text.encode("utf-8"))
 
 
-def finite_array(path: str | Path, value: Any, shape: tuple[int, ...], what: str) -> np.ndarray:
+def finite_array(path: str | Path, value: Any, shape: tuple[int, ...], what: str, *,
+                 bound: float | None = None) -> np.ndarray:
     """``value`` as a float64 array of ``shape`` (any nesting with the right number of elements, e.g. DAIR's
-    3x1 translations or 9-number ``cam_K``), all finite; otherwise DataFormatError naming ``what``."""
+    3x1 translations or 9-number ``cam_K``), all finite and, with ``bound``, all within ``[-bound, bound]``
+    (the caller states why that bound is plausible); otherwise DataFormatError naming ``what``.
+
+    The value is walked with a budget before numpy sees it, so a huge (e.g. alias-expanded) list costs nothing,
+    and an integer beyond float64 is a clear error rather than numpy's OverflowError.
+    """
     if value is None:
         raise DataFormatError(path, f"{what} is missing")
+    size = int(np.prod(shape))
+    _check_numbers(path, value, shape, size, what)
     try:
         arr = np.asarray(value, dtype=np.float64)
+    except OverflowError:
+        raise DataFormatError(path, f"{what} holds a number beyond float64") from None
     except (TypeError, ValueError):
-        raise DataFormatError(path, f"{what} is not a numeric array: {str(value)[:80]}") from None
-    if arr.size != int(np.prod(shape)):
+        raise DataFormatError(path, f"{what} is not a numeric array: {short_repr(value)}") from None
+    if arr.size != size:
         raise DataFormatError(path, f"{what} must have shape {shape}, got {arr.shape}")
     if not np.isfinite(arr).all():
         raise DataFormatError(path, f"{what} holds a non-finite value")
+    if bound is not None and np.abs(arr).max(initial=0.0) > bound:
+        worst = float(arr.flat[int(np.abs(arr).argmax())])
+        raise DataFormatError(path, f"{what} holds {worst:.6g}, beyond the plausible range +-{bound:g}")
     return arr.reshape(shape)
+
+
+def _check_numbers(path: str | Path, value: Any, shape: tuple[int, ...], size: int, what: str) -> None:
+    """Walk ``value`` (lists / tuples / arrays of numbers) with a budget of a few items per expected number;
+    refuse more numbers than ``size``, booleans, and integers too long for float64, without converting them."""
+    budget = 4 * size + 16  # nesting lists (DAIR's [[x], [y], [z]]) count too
+    count = 0
+    stack = [value]
+    while stack:
+        item = stack.pop()
+        budget -= 1
+        if budget < 0:
+            raise DataFormatError(path, f"{what} must have shape {shape}, got a larger value")
+        if isinstance(item, (list, tuple)):
+            stack.extend(item)
+        elif isinstance(item, np.ndarray):
+            if item.size > size:
+                raise DataFormatError(path, f"{what} must have shape {shape}, got {item.shape}")
+            count += item.size
+        elif isinstance(item, (bool, np.bool_)):
+            raise DataFormatError(path, f"{what} holds {item!r} where a number is expected")
+        elif isinstance(item, int) and item.bit_length() > 1000:  # float64 ends near 2**1024
+            digits = int(item.bit_length() * 0.30103) + 1  # log10(2): str() itself refuses > 4300 digits
+            raise DataFormatError(path, f"{what} holds an integer of about {digits} digits, beyond float64")
+        else:
+            count += 1
+        if count > size:
+            raise DataFormatError(path, f"{what} must have shape {shape}, got more than {size} numbers")
 
 
 def require_key(path: str | Path, data: Any, key: str, where: str = "") -> Any:
