@@ -8,7 +8,10 @@ config (e.g. into a run folder) so that a run can be reproduced from it alone.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
+import math
+import reprlib
 import types
 import typing
 from pathlib import Path
@@ -19,6 +22,18 @@ import yaml
 from bm2cp.errors import ConfigError
 
 T = TypeVar("T")
+
+#: Integers must fit a signed 64-bit value: seeds, counts and ids end up in torch / NumPy int64 tensors.
+_INT64 = 2**63
+#: Bounds of what a config may hold. The packaged configs have a few hundred values, at most 6 levels deep and
+#: a few KB; these limits refuse YAML alias bombs (``&a [*a, *a, ...]``, a few KB that expand to billions of
+#: values) and deep nesting before anything walks the data.
+MAX_VALUES = 100_000
+MAX_DEPTH = 32
+MAX_TEXT = 1 << 20  # characters of a config file or of one KEY=VALUE override
+_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml: fast, and refuses deep nesting itself
+_REPR = reprlib.Repr()  # bounded: at most a few items per level and 3 levels (keyword arguments need 3.12)
+_REPR.maxlevel, _REPR.maxlist, _REPR.maxdict, _REPR.maxstring, _REPR.maxother = 3, 6, 6, 60, 60
 
 
 def _is_path_field(name: str) -> bool:
@@ -41,10 +56,10 @@ def _coerce(value: Any, tp: Any, where: str) -> Any:
                 return _coerce(value, arg, where)
             except ConfigError as exc:
                 errors.append(str(exc))
-        raise ConfigError(errors[0] if errors else f"{where}: invalid value {value!r}")
+        raise ConfigError(errors[0] if errors else f"{where}: invalid value {short_repr(value)}")
     if origin is typing.Literal:
         if value not in args:
-            raise ConfigError(f"{where}: {value!r} is not one of {list(args)}")
+            raise ConfigError(f"{where}: {short_repr(value)} is not one of {list(args)}")
         return value
     if dataclasses.is_dataclass(tp):
         if isinstance(value, tp):
@@ -54,7 +69,7 @@ def _coerce(value: Any, tp: Any, where: str) -> Any:
         return _from_dict(tp, value, where)
     if origin in (list, tuple):
         if not isinstance(value, (list, tuple)):
-            raise ConfigError(f"{where}: expected a list, got {type(value).__name__} {value!r}")
+            raise ConfigError(f"{where}: expected a list, got {type(value).__name__} {short_repr(value)}")
         if origin is tuple and args and args[-1] is not Ellipsis:
             if len(args) != len(value):
                 raise ConfigError(f"{where}: expected {len(args)} items, got {len(value)}")
@@ -70,20 +85,95 @@ def _coerce(value: Any, tp: Any, where: str) -> Any:
     if tp is bool:
         if isinstance(value, bool):
             return value
-        raise ConfigError(f"{where}: expected true/false, got {value!r}")
+        raise ConfigError(f"{where}: expected true/false, got {short_repr(value)}")
     if tp is int:
         if isinstance(value, int) and not isinstance(value, bool):
+            if not -_INT64 <= value < _INT64:
+                raise ConfigError(f"{where}: {short_repr(value)} does not fit a 64-bit integer")
             return value
-        raise ConfigError(f"{where}: expected an integer, got {value!r}")
+        raise ConfigError(f"{where}: expected an integer, got {short_repr(value)}")
     if tp is float:
         if isinstance(value, (int, float)) and not isinstance(value, bool):
-            return float(value)
-        raise ConfigError(f"{where}: expected a number, got {value!r}")
+            # No setting of the project means anything at NaN or infinity (ranges, rates, noise, sizes), and
+            # a NaN slips through every `<` / `>` range check; `null` is how an optional limit is switched off.
+            try:
+                number = float(value)
+            except OverflowError:
+                number = math.inf
+            if not math.isfinite(number):
+                raise ConfigError(f"{where}: expected a finite number, got {short_repr(value)}")
+            return number
+        raise ConfigError(f"{where}: expected a number, got {short_repr(value)}")
     if tp is str:
         if isinstance(value, str):
             return value
-        raise ConfigError(f"{where}: expected a string, got {value!r}")
+        raise ConfigError(f"{where}: expected a string, got {short_repr(value)}")
     return value
+
+
+def short_repr(value: Any) -> str:
+    """A bounded repr: a 400-digit number or a huge (alias-expanded) list stays one short line."""
+    if isinstance(value, int) and not isinstance(value, bool) and value.bit_length() > 64:
+        return f"an integer of about {int(value.bit_length() * 0.30103) + 1} digits"
+    return _REPR.repr(value)
+
+
+def short_text(text: str, limit: int = 200) -> str:
+    """``text`` on one line and at most ``limit`` characters (messages quote parsers' errors with this)."""
+    flat = " ".join(text[: 4 * limit].split())
+    return flat if len(flat) <= limit else flat[:limit] + "..."
+
+
+def check_size(data: Any, source: str) -> None:
+    """ConfigError unless ``data`` nests at most :data:`MAX_DEPTH` levels and expands to at most
+    :data:`MAX_VALUES` values (counted once per distinct object, so an alias bomb costs its size, not its
+    expansion)."""
+    memo: dict[int, int] = {}
+
+    def size(value: Any, depth: int) -> int:
+        if not isinstance(value, (dict, list)):
+            return 1
+        if depth > MAX_DEPTH:
+            raise ConfigError(f"{source}: nested more than {MAX_DEPTH} levels deep (or refers to itself)")
+        if id(value) not in memo:
+            items = [*value.keys(), *value.values()] if isinstance(value, dict) else value
+            total = 1
+            for item in items:
+                total += size(item, depth + 1)
+                if total > MAX_VALUES:
+                    raise ConfigError(f"{source}: expands to more than {MAX_VALUES} values (YAML aliases?)")
+            memo[id(value)] = total
+        return memo[id(value)]
+
+    size(data, 0)
+
+
+def load_yaml_text(text: str, source: str) -> Any:
+    """Parse config YAML, bounded in size and nesting; every failure is one ConfigError line naming ``source``."""
+    if len(text) > MAX_TEXT:
+        raise ConfigError(f"{source}: more than {MAX_TEXT} characters, more than a config holds")
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError as exc:  # lone surrogates, from command-line bytes that are not UTF-8
+        raise ConfigError(f"{source}: not UTF-8 text (character {exc.start})") from None
+    try:
+        data = yaml.load(text, Loader=_YAML_LOADER)  # noqa: S506 - a safe loader
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{source}: not valid YAML ({yaml_problem(exc)})") from None
+    except Exception as exc:  # noqa: BLE001 - PyYAML's constructors raise any type for a value that does not
+        # fit an explicit tag (`!!int 1e400`, `!!bool maybe`, `!!timestamp x`) or a 5000-digit integer
+        raise ConfigError(f"{source}: bad YAML value ({type(exc).__name__}: {short_text(str(exc), 100)})") from None
+    check_size(data, source)
+    return data
+
+
+def yaml_problem(exc: yaml.YAMLError) -> str:
+    """One line for a YAML error: the problem and its line / column (PyYAML's own message spans several lines
+    and quotes the offending text)."""
+    mark = getattr(exc, "problem_mark", None)
+    where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+    problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+    return " ".join(f"{problem}{where}".split())
 
 
 def _from_dict(cls: type[T], data: dict, where: str) -> T:
@@ -91,7 +181,7 @@ def _from_dict(cls: type[T], data: dict, where: str) -> T:
     fields = {f.name: f for f in dataclasses.fields(cls)}
     unknown = sorted(set(data) - set(fields))
     if unknown:
-        raise ConfigError(f"{where}: unknown key(s) {unknown}; known keys: {sorted(fields)}")
+        raise ConfigError(f"{where}: unknown key(s) {short_repr(unknown)}; known keys: {sorted(fields)}")
     kwargs = {k: _coerce(v, hints[k], f"{where}.{k}" if where else k) for k, v in data.items()}
     try:
         return cls(**kwargs)
@@ -104,12 +194,13 @@ def _from_dict(cls: type[T], data: dict, where: str) -> T:
 def parse_override(text: str) -> tuple[list[str], Any]:
     """``a.b.c=VALUE`` -> (["a", "b", "c"], VALUE parsed as YAML)."""
     if "=" not in text:
-        raise ConfigError(f"override {text!r}: expected KEY=VALUE")
-    key, raw = text.split("=", 1)
+        raise ConfigError(f"override {short_repr(text)}: expected KEY=VALUE")
     try:
-        value = yaml.safe_load(raw) if raw != "" else ""
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"override {text!r}: value is not valid YAML ({exc})") from None
+        text.encode("utf-8")
+    except UnicodeEncodeError as exc:  # lone surrogates: command-line bytes that are not UTF-8
+        raise ConfigError(f"override {short_repr(text)}: not UTF-8 text (character {exc.start})") from None
+    key, raw = text.split("=", 1)
+    value = load_yaml_text(raw, f"override {short_repr(text)}") if raw != "" else ""
     return key.strip().split("."), value
 
 
@@ -118,7 +209,7 @@ def _set_nested(data: dict, keys: list[str], value: Any, text: str) -> None:
     for k in keys[:-1]:
         nxt = node.setdefault(k, {})
         if not isinstance(nxt, dict):
-            raise ConfigError(f"override {text!r}: {k!r} is not a section")
+            raise ConfigError(f"override {short_repr(text)}: {short_repr(k)} is not a section")
         node = nxt
     node[keys[-1]] = value
 
@@ -141,13 +232,15 @@ def read_yaml_mapping(path: str | Path) -> dict:
     """Read a YAML file that must hold a mapping; errors name the file."""
     p = Path(path)
     try:
-        text = p.read_text()
+        with open(p, "rb") as fh:
+            raw = fh.read(MAX_TEXT + 1)  # bounded: a config is a few KB, never a device or a data file
     except OSError as exc:
         raise ConfigError(f"{p}: cannot read config ({exc.strerror})") from None
     try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"{p}: not valid YAML ({exc})") from None
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ConfigError(f"{p}: not UTF-8 text (byte {exc.start})") from None
+    data = load_yaml_text(text, str(p))
     if data is None:
         data = {}
     if not isinstance(data, dict):
@@ -157,14 +250,16 @@ def read_yaml_mapping(path: str | Path) -> dict:
 
 def config_from_dict(cls: type[T], data: dict, source: str = "<dict>", overrides: list[str] | None = None) -> T:
     """Build ``cls`` from a mapping plus overrides; errors are prefixed with ``source``."""
-    data = dict(data)
+    check_size(data, source)
+    data = copy.deepcopy(data)  # overrides edit nested sections: the caller's mapping stays as it was
     for text in overrides or []:
         keys, value = parse_override(text)
         _set_nested(data, keys, value, text)
     try:
         return _from_dict(cls, data, "")
     except ConfigError as exc:
-        raise ConfigError(f"{source}: {str(exc).lstrip(': ')}") from None
+        # One bounded line whatever a section's own check quotes (the key comes first and stays).
+        raise ConfigError(f"{source}: {short_text(str(exc).lstrip(': '), 600)}") from None
 
 
 def load_config(cls: type[T], path: str | Path, overrides: list[str] | None = None) -> T:

@@ -24,6 +24,7 @@ import time
 from pathlib import Path
 
 from bm2cp.errors import ConfigError
+from bm2cp.output_paths import check_output_folder
 
 PRETRAINED = Path(__file__).resolve().parent.parent / "pretrained"
 
@@ -91,6 +92,7 @@ def run(args: argparse.Namespace) -> int:
     if not methods and not pretrained:
         raise ConfigError("--methods and --pretrained are both empty: nothing to do")
     out: Path = args.out
+    check_output_folder(out, "--out")  # before the first step, not as a failure of the simulate step
     data = out / "data"
     _step("simulate", ["simulate", "--preset", "opv2v-lite", "--out", str(data), "--scenarios", args.scenarios,
                        "--frames", str(args.frames), "--seed", str(args.seed), "--workers", str(args.workers),

@@ -13,8 +13,10 @@ the checkpoint, changed by the flags below and by KEY=VALUE overrides (e.g. data
 AP ranks detections globally by score (--per-frame-order: the older per-frame order). Communication is what
 the collaborators sent the ego per frame (elements = values + indices, bytes, and log2 of the mean elements,
 the paper's Comm column). The result is printed as a table and written to --out (.yaml or .json; default
-<run>/eval/<split>[...].yaml). --save-predictions writes the evaluator's predictions file (bm2cp score reads
-it); --viz N draws the first N frames in BEV (GT green, detections red) next to the result file.
+<run>/eval/<split>[...].yaml for a run, else ./eval/<checkpoint name>/<split>[...].yaml in the working
+directory). --save-predictions writes the evaluator's predictions file (bm2cp score reads it); --viz N draws
+the first N frames in BEV (GT green, detections red) next to the result file. Output paths, the checkpoint and
+the settings are checked before any inference.
 """
 
 from __future__ import annotations
@@ -29,14 +31,12 @@ NAME = "eval"
 HELP = "evaluate a trained model (AP@0.3/0.5/0.7, communication volume)"
 
 
-def _non_negative(text: str) -> float:
+def _number(text: str) -> float:
+    """A float; whether it is finite and >= 0 is checked with the other settings (one-line ConfigError)."""
     try:
-        value = float(text)
+        return float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"must be >= 0, got {value}")
-    return value
 
 
 def _positive_int(text: str) -> int:
@@ -62,7 +62,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--pose-boxes", choices=("lidar", "all"), default="lidar",
                         help="with --pose-correction: each agent's own boxes come from its LiDAR alone (default, "
                         "the paper's; a camera model's missing-camera path) or from all its own sensors")
-    parser.add_argument("--noise-std", type=_non_negative, default=None, metavar="M",
+    parser.add_argument("--noise-std", type=_number, default=None, metavar="M",
                         help="localization noise std on collaborators: M metres on x, y and M degrees on yaw")
     parser.add_argument("--sensors", default=None, metavar="SETTING",
                         help="sensor availability, e.g. ego=camera,nearby=lidar (see bm2cp.data.sensors)")

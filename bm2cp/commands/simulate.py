@@ -16,6 +16,7 @@ from __future__ import annotations
 import argparse
 
 from bm2cp.errors import ConfigError
+from bm2cp.output_paths import check_output_folder
 from bm2cp.sim.config import load_sim_config, preset_names
 from bm2cp.sim.runner import RunPlan, run_plan
 
@@ -89,6 +90,7 @@ def run(args: argparse.Namespace) -> int:
         raise ConfigError(f"--frames {args.frames}: need at least 1")
     if args.workers < 1:
         raise ConfigError(f"--workers {args.workers}: need at least 1")
+    check_output_folder(args.out, "--out")
     plan = RunPlan(counts=_counts(args.scenarios, args.split), frames=args.frames, seed=args.seed,
                    shard=_shard(args.shard))
     result = run_plan(cfg=cfg, plan=plan, out=args.out, workers=args.workers, progress=not args.no_progress)

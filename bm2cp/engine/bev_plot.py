@@ -8,6 +8,8 @@ noise shows as misaligned points), boxes are already in the ego frame. x (forwar
 
 from __future__ import annotations
 
+import os
+import tempfile
 from pathlib import Path
 from typing import Sequence
 
@@ -71,10 +73,24 @@ def plot_frame(path: str | Path, frame: FrameResult, sample: CooperativeSample |
         ax.set_ylabel("y (m, left)")
         ax.set_title(title or f"{frame.scenario} {frame.timestamp:06d}  ego {frame.ego_id}  "
                      f"GT {len(frame.gt_boxes)} (green)  detections {int(keep.sum())} (red)", fontsize=8)
-        out = Path(path)
-        out.parent.mkdir(parents=True, exist_ok=True)
-        tmp = out.with_name(f".{out.stem}.tmp.png")
-        fig.savefig(tmp, bbox_inches="tight")
-        tmp.replace(out)
+        _save_atomically(fig, Path(path))
     finally:
         plt.close(fig)
+
+
+def _save_atomically(fig, out: Path) -> None:
+    """Write the PNG under a temporary name unique to this call (``mkstemp`` in the target folder, so two
+    processes drawing the same picture never share one) and rename it into place."""
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fd, name = tempfile.mkstemp(dir=out.parent, prefix=f".{out.stem}.", suffix=".tmp.png")
+    os.close(fd)
+    tmp = Path(name)
+    try:
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp's file is private (0600); a picture gets the usual mode
+        fig.savefig(tmp, format="png", bbox_inches="tight")
+        os.replace(tmp, out)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise

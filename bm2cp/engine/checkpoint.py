@@ -8,17 +8,21 @@ Layout of ``<run>/checkpoints/``::
                                       JSON with the optimiser's param groups, the train state (epoch, step, ...)
     best.json                         {"checkpoint": "step-...", "metric": ..., "value": ...}
 
-A checkpoint folder is written under a temporary name and renamed into place, so a ``kill -9`` at any moment
-leaves either the previous checkpoints or the new complete one, never a half-written file. "Last" is the
-folder with the highest step. Nothing is pickled: tensors go to safetensors, everything else to JSON.
+A checkpoint folder is written under a temporary name (``.tmp-*``) and renamed into place, and an old one is
+renamed away (``.deleting-*``) before it is deleted, so a ``kill -9`` at any moment leaves either the previous
+checkpoints or the new complete one, never a half-written or half-deleted ``step-*`` folder; the leftovers of
+a killed process are removed when a run starts or resumes. "Last" is the complete folder with the highest
+step. Nothing is pickled: tensors go to safetensors, everything else to JSON, and both are checked
+(:mod:`bm2cp.engine.checkpoint_checks`) before they are used.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import Any
 
@@ -26,11 +30,17 @@ import torch
 from safetensors import safe_open
 from safetensors.torch import load_file, save_file
 
+from bm2cp.config import short_repr, short_text
+from bm2cp.engine.checkpoint_checks import (STATE_KEY, check_model_metadata, check_rng, check_train_state,
+                                            check_weights, describe_mismatch)
 from bm2cp.errors import CheckpointError
 
 FORMAT = "bm2cp-checkpoint-v1"
 MODEL_FILE = "model.safetensors"
 STATE_FILE = "state.safetensors"
+STEP_DIR = re.compile(r"step-([0-9]{1,19})")
+#: Prefixes of the temporary folders: being written, replaced by a re-run of the same step, being deleted.
+_TEMP_PREFIXES = (".tmp-", ".old-", ".deleting-")
 
 
 @dataclass
@@ -61,6 +71,30 @@ def _atomic_write_text(path: Path, text: str) -> None:
     os.replace(tmp, path)
 
 
+def _fsync_dir(path: Path) -> None:
+    """Make a rename inside ``path`` durable (POSIX: the directory entry lives in the directory)."""
+    try:
+        fd = os.open(path, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
+
+
+def _remove_dir(path: Path) -> None:
+    """Delete a folder so that a kill leaves no half-deleted ``step-*``: rename it to ``.deleting-*`` first."""
+    doomed = path.with_name(f".deleting-{path.name}-{os.getpid()}")
+    try:
+        os.replace(path, doomed)
+    except OSError:
+        return
+    shutil.rmtree(doomed, ignore_errors=True)
+
+
 def _plain_state_dict(model: torch.nn.Module) -> dict[str, torch.Tensor]:
     # Clones: safetensors refuses tensors that share storage, and the copy must not change under training.
     return {k: v.detach().to("cpu", copy=True).contiguous() for k, v in model.state_dict().items()}
@@ -78,44 +112,21 @@ def _flatten_optimizer(sd: dict) -> tuple[dict[str, torch.Tensor], dict]:
     return tensors, {"param_groups": sd["param_groups"], "scalars": scalars}
 
 
-def _unflatten_optimizer(tensors: dict[str, torch.Tensor], meta: dict) -> dict:
+def _unflatten_optimizer(path: Path, tensors: dict[str, torch.Tensor], meta: Any) -> dict:
+    if not (isinstance(meta, dict) and isinstance(meta.get("param_groups"), list)
+            and isinstance(meta.get("scalars"), dict)):
+        raise CheckpointError(f"{path}: 'optimizer' must be a mapping with 'param_groups' (a list) and 'scalars'")
     state: dict[int, dict[str, Any]] = {}
     for key, value in tensors.items():
-        if key.startswith("optim."):
-            _, pid, name = key.split(".", 2)
+        kind, pid, name = STATE_KEY.fullmatch(key).groups()  # type: ignore[union-attr]  # keys checked before
+        if kind == "optim":
             state.setdefault(int(pid), {})[name] = value
     for pid, slots in meta["scalars"].items():
+        if not (isinstance(pid, str) and pid.isdigit() and len(pid) <= 6 and isinstance(slots, dict)):
+            raise CheckpointError(f"{path}: optimizer.scalars[{short_repr(pid)}]: expected a parameter id "
+                                  "mapping slot names to numbers")
         state.setdefault(int(pid), {}).update(slots)
     return {"state": state, "param_groups": meta["param_groups"]}
-
-
-def describe_mismatch(expected: dict[str, torch.Tensor], found: dict[str, torch.Tensor], limit: int = 8) -> str:
-    """Words for how two state dicts differ (missing / unexpected keys, shape changes), '' when they fit."""
-    missing = sorted(set(expected) - set(found))
-    unexpected = sorted(set(found) - set(expected))
-    shapes = sorted(k for k in set(expected) & set(found) if tuple(expected[k].shape) != tuple(found[k].shape))
-
-    def listing(keys: list[str]) -> str:
-        more = f", ... ({len(keys) - limit} more)" if len(keys) > limit else ""
-        return ", ".join(keys[:limit]) + more
-
-    def grouped(keys: list[str]) -> str:
-        # Which parts differ says more than the first few keys (e.g. "camera_encoder.* (72)").
-        counts: dict[str, int] = {}
-        for k in keys:
-            counts[k.split(".", 1)[0]] = counts.get(k.split(".", 1)[0], 0) + 1
-        parts_ = ", ".join(f"{name}.* ({n})" for name, n in sorted(counts.items()))
-        return f"in {parts_}: {listing(keys)}"
-
-    parts = []
-    if missing:
-        parts.append(f"{len(missing)} key(s) the model needs are missing {grouped(missing)}")
-    if unexpected:
-        parts.append(f"{len(unexpected)} key(s) the model does not have {grouped(unexpected)}")
-    if shapes:
-        shown = [f"{k} {tuple(found[k].shape)} vs model {tuple(expected[k].shape)}" for k in shapes]
-        parts.append(f"{len(shapes)} shape mismatch(es): {listing(shown)}")
-    return "; ".join(parts)
 
 
 def read_model_metadata(path: str | Path) -> dict[str, str]:
@@ -127,9 +138,11 @@ def read_model_metadata(path: str | Path) -> dict[str, str]:
         with safe_open(str(p), framework="pt") as f:
             meta = f.metadata() or {}
     except Exception as exc:  # safetensors raises its own error types for corrupt headers
-        raise CheckpointError(f"{p}: not a readable safetensors file ({exc})") from None
+        raise CheckpointError(f"{p}: not a readable safetensors file ({short_text(str(exc))})") from None
     if meta.get("format") != FORMAT:
-        raise CheckpointError(f"{p}: not a bm2cp checkpoint (format {meta.get('format')!r}, expected {FORMAT!r})")
+        raise CheckpointError(f"{p}: not a bm2cp checkpoint (format {short_repr(meta.get('format'))}, "
+                              f"expected {FORMAT!r})")
+    check_model_metadata(p, meta)
     return meta
 
 
@@ -143,16 +156,17 @@ def load_model_weights(model: torch.nn.Module, path: str | Path, *, model_name: 
     try:
         weights = load_file(str(p))
     except Exception as exc:
-        raise CheckpointError(f"{p}: cannot read weights ({exc})") from None
+        raise CheckpointError(f"{p}: cannot read weights ({short_text(str(exc))})") from None
     own = model.state_dict()
     problem = describe_mismatch(own, weights)
     if problem:
         trained = meta.get("model", "?")
-        which = f" (checkpoint model {trained!r}, asked for {model_name!r})" if model_name else ""
+        which = f" (checkpoint model {short_repr(trained)}, asked for {model_name!r})" if model_name else ""
         if any(".deblocks." in k and k in own and tuple(own[k].shape) != tuple(v.shape) for k, v in weights.items()):
             problem += ("; the backbone's transposed-conv kernels differ: weights trained before the centred "
                         "upsampling of 2026-12-16 load with model.params.backbone.upsample=corner")
         raise CheckpointError(f"{p}: checkpoint does not fit the model{which}: {problem}")
+    check_weights(p, weights, own)
     device = next((t.device for t in own.values()), torch.device("cpu"))
     model.load_state_dict({k: v.to(device) for k, v in weights.items()}, strict=True)
     return meta
@@ -169,9 +183,12 @@ class CheckpointManager:
     def step_dirs(self) -> list[Path]:
         if not self.directory.is_dir():
             return []
-        dirs = [d for d in self.directory.iterdir() if d.is_dir() and d.name.startswith("step-")
-                and (d / MODEL_FILE).is_file() and (d / STATE_FILE).is_file()]
+        dirs = [d for d in self.directory.iterdir() if STEP_DIR.fullmatch(d.name) and self._complete(d)]
         return sorted(dirs, key=lambda d: int(d.name.split("-", 1)[1]))
+
+    @staticmethod
+    def _complete(folder: Path) -> bool:
+        return (folder / MODEL_FILE).is_file() and (folder / STATE_FILE).is_file()
 
     def last(self) -> Path | None:
         dirs = self.step_dirs()
@@ -182,9 +199,12 @@ class CheckpointManager:
         if not pointer.is_file():
             return None
         try:
-            name = json.loads(pointer.read_text())["checkpoint"]
-        except (ValueError, KeyError) as exc:
-            raise CheckpointError(f"{pointer}: unreadable best-checkpoint pointer ({exc})") from None
+            name = json.loads(pointer.read_text(errors="replace"))["checkpoint"]
+        except (ValueError, KeyError, TypeError) as exc:
+            raise CheckpointError(f"{pointer}: unreadable best-checkpoint pointer ({short_text(str(exc))})") \
+                from None
+        if not (isinstance(name, str) and STEP_DIR.fullmatch(name)):  # a name, never a path out of the folder
+            raise CheckpointError(f"{pointer}: 'checkpoint' is {short_repr(name)}, expected a step-<N> folder name")
         d = self.directory / name
         return d if (d / MODEL_FILE).is_file() else None
 
@@ -217,6 +237,7 @@ class CheckpointManager:
             shutil.rmtree(old, ignore_errors=True)
         else:
             os.replace(tmp, final)
+        _fsync_dir(self.directory)
         self._prune()
         return final
 
@@ -226,11 +247,18 @@ class CheckpointManager:
         self._prune()
 
     def remove_stale(self) -> None:
-        """Delete temporary folders left by a process killed while writing."""
-        if self.directory.is_dir():
-            for d in self.directory.iterdir():
-                if d.is_dir() and (d.name.startswith(".tmp-") or d.name.startswith(".old-")):
-                    shutil.rmtree(d, ignore_errors=True)
+        """Delete what a process killed while writing or pruning left: temporary folders, and ``step-*``
+        folders that lack a file (only an interrupted deletion makes those, as checkpoints are renamed into
+        place whole)."""
+        if not self.directory.is_dir():
+            return
+        for d in self.directory.iterdir():
+            if not d.is_dir():
+                continue
+            if d.name.startswith(_TEMP_PREFIXES):
+                shutil.rmtree(d, ignore_errors=True)
+            elif STEP_DIR.fullmatch(d.name) and not self._complete(d):
+                _remove_dir(d)
 
     def _prune(self) -> None:
         dirs = self.step_dirs()
@@ -240,11 +268,13 @@ class CheckpointManager:
             keep.add(best)
         for d in dirs:
             if d not in keep:
-                shutil.rmtree(d, ignore_errors=True)
+                _remove_dir(d)
 
 
 def read_training_state(checkpoint: str | Path) -> LoadedState:
-    """Read ``state.safetensors`` of a checkpoint folder."""
+    """Read and check ``state.safetensors`` of a checkpoint folder (keys, train state, RNG layout); what
+    depends on the model (the optimiser's groups and shapes) is checked by
+    :func:`~bm2cp.engine.checkpoint_checks.check_optimizer_state`."""
     p = Path(checkpoint) / STATE_FILE
     if not p.is_file():
         raise CheckpointError(f"{p}: training state not found")
@@ -253,16 +283,27 @@ def read_training_state(checkpoint: str | Path) -> LoadedState:
             meta = f.metadata() or {}
         tensors = load_file(str(p))
         blob = json.loads(meta["state"])
-    except CheckpointError:
-        raise
-    except Exception as exc:
-        raise CheckpointError(f"{p}: unreadable training state ({exc})") from None
+    except Exception as exc:  # safetensors / JSON raise their own error types for corrupt content
+        raise CheckpointError(f"{p}: unreadable training state ({type(exc).__name__}: {short_text(str(exc))})") \
+            from None
+    if meta.get("format") != FORMAT:
+        raise CheckpointError(f"{p}: not a bm2cp training state (format {short_repr(meta.get('format'))})")
+    unknown = sorted(k for k in tensors if not STATE_KEY.fullmatch(k))
+    if unknown:
+        raise CheckpointError(f"{p}: unknown tensor key(s) {short_repr(unknown)} (expected optim.<id>.<slot>, "
+                              "rng.<rank>.<generator>)")
+    if not isinstance(blob, dict) or set(blob) != {"train", "optimizer"}:
+        raise CheckpointError(f"{p}: metadata 'state' must be a mapping with exactly 'train' and 'optimizer'")
+    step = STEP_DIR.fullmatch(Path(checkpoint).name)
+    train = check_train_state(p, blob["train"], tuple(f.name for f in fields(TrainState)),
+                              step_dir=int(step.group(1)) if step else None)
     rng: dict[int, dict[str, torch.Tensor]] = {}
     for key, value in tensors.items():
-        if key.startswith("rng."):
-            _, rank, name = key.split(".", 2)
+        kind, rank, name = STATE_KEY.fullmatch(key).groups()  # type: ignore[union-attr]
+        if kind == "rng":
             rng.setdefault(int(rank), {})[name] = value
-    return LoadedState(train=TrainState(**blob["train"]), optimizer=_unflatten_optimizer(tensors, blob["optimizer"]),
+    check_rng(p, rng)
+    return LoadedState(train=TrainState(**train), optimizer=_unflatten_optimizer(p, tensors, blob["optimizer"]),
                        rng=rng)
 
 

@@ -72,15 +72,6 @@ def barrier() -> None:
         dist.barrier()
 
 
-def broadcast_flag(flag: bool, device: torch.device) -> bool:
-    """Rank 0's boolean decision, shared with every rank (e.g. "stop now")."""
-    if not (dist.is_available() and dist.is_initialized()):
-        return flag
-    t = torch.tensor([1 if flag else 0], dtype=torch.int64, device=device)
-    dist.broadcast(t, src=0)
-    return bool(t.item())
-
-
 def mean_over_ranks(values: dict[str, float], device: torch.device) -> dict[str, float]:
     """Average scalar logs over ranks so that rank 0 logs the whole batch, not its own shard."""
     if not (dist.is_available() and dist.is_initialized()) or not values:

@@ -2,11 +2,17 @@
 (split, collaboration switch, pose correction, localization noise, sensors, max agents, AP ranking), run
 inference (sharded over ranks under ``torchrun``), score, and write the result file, the predictions file and
 BEV pictures.
+
+Everything that can be checked without the model and data is checked first: the checkpoint's metadata, the
+settings, the device and every output path, so a bad input fails in one line before any inference. Results go
+to ``<run>/eval/`` for a run's checkpoint and to ``./eval/<checkpoint name>/`` (the working directory)
+otherwise: never next to a bare weights file, which may lie inside the installed package.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
@@ -16,15 +22,17 @@ from torch.utils.data import DataLoader
 
 from bm2cp.data.io import write_json, write_yaml
 from bm2cp.engine import builders
-from bm2cp.engine.checkpoint import load_model_weights, read_model_metadata, resolve_checkpoint
+from bm2cp.engine.checkpoint import MODEL_FILE, load_model_weights, read_model_metadata, resolve_checkpoint
+from bm2cp.engine.checkpoint_checks import metadata_counter
 from bm2cp.engine.distributed import init_distributed, env_dist_info, resolve_device, shutdown_distributed
 from bm2cp.engine.evaluation import Scores, score_frames, write_predictions
-from bm2cp.engine.experiment import ExperimentConfig, experiment_from_yaml
+from bm2cp.engine.experiment import ExperimentConfig, check_device_available, experiment_from_yaml
 from bm2cp.engine.fusion_switch import current_strategy, switch_fusion
 from bm2cp.engine.inference import gather_frames, run_inference
 from bm2cp.engine.sampling import ShardSampler
 from bm2cp.eval.report import format_table
 from bm2cp.errors import ConfigError
+from bm2cp.output_paths import check_output_file, check_output_folder
 
 
 @dataclass(kw_only=True)
@@ -65,6 +73,8 @@ def evaluation_config(req: EvalRequest, metadata: dict[str, str], source: str) -
     cfg = experiment_from_yaml(metadata.get("config", ""), f"{source} (stored config)", req.overrides)
     coop = cfg.data.cooperative
     changes: dict[str, Any] = {}
+    if req.noise_std is not None and not (math.isfinite(req.noise_std) and req.noise_std >= 0):
+        raise ConfigError(f"--noise-std {req.noise_std}: must be a finite number >= 0")
     if req.noise_std is not None:  # the common protocol: the same std in metres (x, y) and degrees (yaw)
         changes.update(noise_xy_std=float(req.noise_std), noise_yaw_std=float(req.noise_std))
     if req.sensors is not None:
@@ -76,11 +86,24 @@ def evaluation_config(req: EvalRequest, metadata: dict[str, str], source: str) -
     if changes:
         cfg.data.cooperative = dataclasses.replace(coop, **changes)  # re-validates (ConfigError on bad input)
     cfg.eval = dataclasses.replace(cfg.eval, global_sort=req.global_sort)
+    local_rank = env_dist_info().local_rank
     if req.device is not None:
+        check_device_available(req.device, where="--device", local_rank=local_rank)
         cfg.run.device = req.device
+    check_device_available(cfg.run.device, where=f"{source}: stored run.device (choose one with --device)",
+                           local_rank=local_rank)
     if req.batch_size is not None:
         cfg.optim.batch_size = req.batch_size
     return cfg
+
+
+def default_result_path(weights: Path, run_dir: Path | None, stem: str) -> Path:
+    """``<run>/eval/<stem>.yaml`` for a run's checkpoint, else ``./eval/<checkpoint name>/<stem>.yaml`` in the
+    working directory (a bare weights file may be inside the installed package, which is no place to write)."""
+    if run_dir is not None:
+        return run_dir / "eval" / f"{stem}.yaml"
+    name = weights.parent.name if weights.name == MODEL_FILE else weights.stem
+    return Path.cwd() / "eval" / name / f"{stem}.yaml"
 
 
 def evaluate_checkpoint(
@@ -95,6 +118,15 @@ def evaluate_checkpoint(
     metadata = read_model_metadata(weights)
     cfg = evaluation_config(req, metadata, str(weights))
     split = req.split or cfg.data.test_split
+    stem = req.name(split) if req.name is not None else split
+    out = req.out if req.out is not None else default_result_path(weights, run_dir, stem)
+    check_output_file(out, "result file" if req.out is None else "--out")
+    if req.save_predictions is not None:
+        check_output_file(req.save_predictions, "--save-predictions")
+        if req.save_predictions.resolve() == out.resolve():
+            raise ConfigError(f"--save-predictions {req.save_predictions}: the same file as the result {out}")
+    if req.viz > 0:
+        check_output_folder(out.parent / f"{out.stem}_viz", "--viz folder")
 
     device = resolve_device(cfg.run.device, env_dist_info())
     info = init_distributed(device)
@@ -132,8 +164,9 @@ def evaluate_checkpoint(
     scores = score_frames(frames, cfg.eval)
     coop = cfg.data.cooperative
     setting = {
-        "checkpoint": str(weights), "model": cfg.model.name, "checkpoint_epoch": int(metadata.get("epoch", 0)),
-        "checkpoint_step": int(metadata.get("step", 0)),
+        "checkpoint": str(weights), "model": cfg.model.name,
+        "checkpoint_epoch": metadata_counter(weights, metadata, "epoch") or 0,
+        "checkpoint_step": metadata_counter(weights, metadata, "step") or 0,
         "dataset": str(cfg.data.dataset_root.resolve()), "split": split, "collaboration": strategy,
         "noise_xy_std": coop.noise_xy_std, "noise_yaw_std_deg": coop.noise_yaw_std, "sensors": str(coop.sensor_setting),
         "max_agents": coop.max_agents, "max_cameras": coop.max_cameras, "comm_range": coop.comm_range,
@@ -144,9 +177,6 @@ def evaluate_checkpoint(
     result = {**setting, **scores.to_dict()}
     if req.pose_correction and info.world_size == 1:  # diagnostic vs clean poses, this process's frames only
         result["pose_errors"] = model.summary()
-    base = run_dir / "eval" if run_dir is not None else weights.parent / "eval"
-    stem = req.name(split) if req.name is not None else split
-    out = req.out if req.out is not None else base / f"{stem}.yaml"
     out.parent.mkdir(parents=True, exist_ok=True)
     (write_json if out.suffix.lower() == ".json" else write_yaml)(out, result)
 

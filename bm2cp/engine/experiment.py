@@ -16,13 +16,15 @@ every checkpoint, so a run can be re-evaluated or reproduced from it alone.
 
 from __future__ import annotations
 
+import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import yaml
 
-from bm2cp.config import config_from_dict, config_to_dict, load_config
+from bm2cp.config import config_from_dict, config_to_dict, load_config, load_yaml_text, short_repr
 from bm2cp.data.augment import AugmentConfig
 from bm2cp.data.cooperative import CooperativeConfig
 from bm2cp.data.sensors import SensorDropoutConfig
@@ -118,17 +120,35 @@ class OptimConfig:
     grad_clip: float | None = 10.0
 
     def __post_init__(self) -> None:
-        if self.lr <= 0:
-            raise ConfigError(f"optim.lr: {self.lr} must be positive")
+        # Bounds: Adam moves every weight by about ``lr`` per step, so a rate above 1 only diverges; an L2 term
+        # above 1 outweighs any loss; betas in [0, 1) is torch.optim.Adam's own rule (checked here, before any
+        # data is opened); ``gamma`` is a decay factor. NaN fails every comparison, hence the isfinite checks.
+        _check_range("optim.lr", self.lr, low=0.0, high=1.0, low_open=True)
+        _check_range("optim.weight_decay", self.weight_decay, low=0.0, high=1.0)
+        for i, beta in enumerate(self.betas):
+            _check_range(f"optim.betas[{i}]", beta, low=0.0, high=1.0, high_open=True)
+        _check_range("optim.gamma", self.gamma, low=0.0, high=1.0, low_open=True)
+        if any(m < 0 for m in self.milestones):
+            raise ConfigError(f"optim.milestones: {short_repr(self.milestones)} must be epochs >= 0")
         if self.epochs < 1 or self.batch_size < 1:
             raise ConfigError(f"optim.epochs ({self.epochs}) and batch_size ({self.batch_size}) must be >= 1")
-        if self.grad_clip is not None and self.grad_clip <= 0:
-            raise ConfigError(f"optim.grad_clip: {self.grad_clip} must be positive or null")
+        if self.grad_clip is not None and not (math.isfinite(self.grad_clip) and self.grad_clip > 0):
+            raise ConfigError(f"optim.grad_clip: {self.grad_clip} must be a finite positive number or null")
         if self.schedule not in ("multistep", "cosine"):
-            raise ConfigError(f"optim.schedule: {self.schedule!r} is not one of multistep, cosine")
+            raise ConfigError(f"optim.schedule: {short_repr(self.schedule)} is not one of multistep, cosine")
         if not 0 <= self.warmup_epochs < self.epochs or not 0 < self.min_lr_factor <= 1:
             raise ConfigError(f"optim.warmup_epochs ({self.warmup_epochs}) must be in [0, epochs) and "
                               f"optim.min_lr_factor ({self.min_lr_factor}) in (0, 1]")
+
+
+def _check_range(key: str, value: float, *, low: float, high: float, low_open: bool = False,
+                 high_open: bool = False) -> None:
+    """ConfigError naming ``key`` unless ``value`` is finite and within [low, high] (open ends as asked)."""
+    ok = math.isfinite(value) and (value > low if low_open else value >= low) \
+        and (value < high if high_open else value <= high)
+    if not ok:
+        interval = f"{'(' if low_open else '['}{low:g}, {high:g}{')' if high_open else ']'}"
+        raise ConfigError(f"{key}: {value} must be a finite number in {interval}")
 
 
 @dataclass(kw_only=True)
@@ -137,6 +157,10 @@ class EvalConfig:
 
     iou_thresholds: tuple[float, ...] = (0.3, 0.5, 0.7)
     global_sort: bool = True
+
+
+#: What ``run.device`` / ``--device`` accept (RunConfig's docstring); anything else is refused before torch sees it.
+_DEVICE = re.compile(r"auto|cpu|cuda(:[0-9]{1,4})?")
 
 
 @dataclass(kw_only=True)
@@ -172,10 +196,14 @@ class RunConfig:
     sync_batchnorm: bool = False
 
     def __post_init__(self) -> None:
+        if not _DEVICE.fullmatch(self.device):
+            raise ConfigError(f"run.device: {short_repr(self.device)} is not one of auto, cpu, cuda, cuda:<index>")
+        if not 0 <= self.seed < 2**31:  # the data-order and per-rank seeds multiply it into torch's 64-bit seeds
+            raise ConfigError(f"run.seed: {self.seed} must be in [0, 2**31)")
         if self.log_interval < 1 or self.val_interval < 1 or self.ckpt_interval < 0 or self.keep_last < 1:
             raise ConfigError("run.log_interval, run.val_interval, run.keep_last must be >= 1 and run.ckpt_interval >= 0")
         if not self.best_metric.startswith("ap@"):
-            raise ConfigError(f"run.best_metric: {self.best_metric!r} must be 'ap@<iou>', e.g. 'ap@0.5'")
+            raise ConfigError(f"run.best_metric: {short_repr(self.best_metric)} must be 'ap@<iou>', e.g. 'ap@0.5'")
 
 
 @dataclass(kw_only=True)
@@ -192,8 +220,27 @@ class ExperimentConfig:
     def __post_init__(self) -> None:
         thresholds = {f"ap@{t:g}" for t in self.eval.iou_thresholds}
         if self.run.best_metric not in thresholds:
-            raise ConfigError(f"run.best_metric: {self.run.best_metric!r} is not one of {sorted(thresholds)} "
-                              "(eval.iou_thresholds)")
+            raise ConfigError(f"run.best_metric: {short_repr(self.run.best_metric)} is not one of "
+                              f"{sorted(thresholds)} (eval.iou_thresholds)")
+
+
+def check_device_available(device: str, *, where: str, local_rank: int = 0) -> None:
+    """ConfigError naming ``where`` (``run.device`` or a flag) when ``device`` is not on this machine.
+
+    Checked before the model and data are built; ``cuda`` means ``cuda:<local_rank>``, as in
+    :func:`bm2cp.engine.distributed.resolve_device`.
+    """
+    if not _DEVICE.fullmatch(device):
+        raise ConfigError(f"{where}: {short_repr(device)} is not one of auto, cpu, cuda, cuda:<index>")
+    if device in ("auto", "cpu"):
+        return
+    import torch
+
+    index = int(device.split(":", 1)[1]) if ":" in device else local_rank
+    count = torch.cuda.device_count() if torch.cuda.is_available() else 0
+    if index >= count:
+        raise ConfigError(f"{where}: {short_repr(device)} asks for CUDA device {index}, this machine has {count} "
+                          "(use cpu or auto)")
 
 
 def load_experiment(path: str | Path, overrides: list[str] | None = None) -> ExperimentConfig:
@@ -206,10 +253,7 @@ def load_experiment(path: str | Path, overrides: list[str] | None = None) -> Exp
 
 def experiment_from_yaml(text: str, source: str, overrides: list[str] | None = None) -> ExperimentConfig:
     """Rebuild a config from its dumped YAML (a run's ``config.yaml`` or a checkpoint's metadata)."""
-    try:
-        data = yaml.safe_load(text) or {}
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"{source}: not valid YAML ({exc})") from None
+    data = load_yaml_text(text, source) or {}
     if not isinstance(data, dict):
         raise ConfigError(f"{source}: expected a mapping at the top level")
     return config_from_dict(ExperimentConfig, data, source, overrides)

@@ -16,10 +16,8 @@ TensorBoard purges the events after it.
 
 from __future__ import annotations
 
-import json
 import math
 import os
-import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
@@ -30,17 +28,22 @@ from torch.nn.parallel import DistributedDataParallel
 from torch.utils.data import DataLoader
 from tqdm import tqdm
 
+from bm2cp.config import short_text
 from bm2cp.engine.builders import Components, build_components
-from bm2cp.engine.checkpoint import CheckpointManager, TrainState, load_model_weights, read_training_state
+from bm2cp.engine.checkpoint import (MODEL_FILE, CheckpointManager, LoadedState, TrainState, load_model_weights,
+                                     read_model_metadata, read_training_state)
+from bm2cp.engine.checkpoint_checks import check_optimizer_state
 from bm2cp.engine.distributed import (DistInfo, barrier, init_distributed, mean_over_ranks, resolve_device,
                                       env_dist_info, shutdown_distributed)
 from bm2cp.engine.evaluation import score_frames
-from bm2cp.engine.experiment import ExperimentConfig, resolved_yaml
+from bm2cp.engine.experiment import ExperimentConfig, check_device_available, resolved_yaml
 from bm2cp.engine.inference import gather_frames, run_inference
 from bm2cp.engine.rng import gather_rng, restore_rng, seed_everything
+from bm2cp.engine.run_log import RunLog
 from bm2cp.engine.sampling import ResumableSampler, SeededDataset, ShardSampler
 from bm2cp.engine.schedule import cosine_lr, multistep_lr, set_lr
-from bm2cp.errors import BM2CPError
+from bm2cp.errors import BM2CPError, CheckpointError
+from bm2cp.output_paths import check_output_folder
 
 ComponentFactory = Callable[[ExperimentConfig], Components]
 StepHook = Callable[[TrainState], None]
@@ -58,52 +61,6 @@ class TrainSummary:
     state: TrainState
     last_metrics: dict[str, float]
     best_checkpoint: Path | None
-
-
-class _RunLog:
-    """Rank-0 text log (``train.log`` + stderr), ``metrics.jsonl`` and TensorBoard."""
-
-    def __init__(self, *, run_dir: Path, enabled: bool, tensorboard: bool, purge_step: int | None) -> None:
-        self.enabled = enabled
-        self.metrics_path = run_dir / "metrics.jsonl"
-        self.text = open(run_dir / "train.log", "a") if enabled else None
-        self.tb = None
-        if enabled and tensorboard:
-            from torch.utils.tensorboard import SummaryWriter  # imported here: it pulls in tensorboard
-
-            self.tb = SummaryWriter(str(run_dir / "tensorboard"), purge_step=purge_step)
-
-    def truncate_after(self, step: int) -> None:
-        """Drop records logged after ``step`` (they belong to the part of an interrupted run that is redone)."""
-        if not self.enabled or not self.metrics_path.is_file():
-            return
-        keep = [line for line in self.metrics_path.read_text().splitlines()
-                if line.strip() and json.loads(line)["step"] <= step]
-        tmp = self.metrics_path.with_suffix(".jsonl.tmp")
-        tmp.write_text("".join(line + "\n" for line in keep))
-        os.replace(tmp, self.metrics_path)
-
-    def info(self, message: str) -> None:
-        if self.enabled:
-            tqdm.write(message, file=sys.stderr)
-            assert self.text is not None
-            self.text.write(message + "\n")
-            self.text.flush()
-
-    def record(self, kind: str, step: int, epoch: int, values: dict[str, float]) -> None:
-        if not self.enabled:
-            return
-        with open(self.metrics_path, "a") as f:
-            f.write(json.dumps({"kind": kind, "step": step, "epoch": epoch, **values}) + "\n")
-        if self.tb is not None:
-            for key, value in values.items():
-                self.tb.add_scalar(f"{kind}/{key}", value, step)
-
-    def close(self) -> None:
-        if self.tb is not None:
-            self.tb.close()
-        if self.text is not None:
-            self.text.close()
 
 
 def _flatten(data, prefix: str = "") -> dict[str, object]:
@@ -133,6 +90,8 @@ def train(cfg: ExperimentConfig, *, run_dir: str | Path, resume: bool = False,
           factory: ComponentFactory | None = None, on_step: StepHook | None = None) -> TrainSummary:
     """Train ``cfg`` into ``run_dir`` (see the module docstring); under ``torchrun`` call it on every rank."""
     info = env_dist_info()
+    check_output_folder(run_dir, "run folder (--out / run.out_dir)")
+    check_device_available(cfg.run.device, where="run.device", local_rank=info.local_rank)
     device = resolve_device(cfg.run.device, info)
     info = init_distributed(device)
     try:
@@ -140,6 +99,14 @@ def train(cfg: ExperimentConfig, *, run_dir: str | Path, resume: bool = False,
                         info=info, device=device, on_step=on_step).fit()
     finally:
         shutdown_distributed()
+
+
+def _changed_or_unreadable(path: Path, new_yaml: str) -> list[str]:
+    """:func:`_changed_keys` against the run's old ``config.yaml``, which a resume must not fail on."""
+    try:
+        return _changed_keys(path.read_text(errors="replace"), new_yaml)
+    except (yaml.YAMLError, AttributeError, TypeError):  # not a mapping of mappings, or not YAML at all
+        return ["(the old config.yaml is unreadable)"]
 
 
 class _Trainer:
@@ -156,6 +123,14 @@ class _Trainer:
             self.ckpts.remove_stale()
         barrier()
         self.config_yaml = resolved_yaml(cfg)
+        resumed_from = last if resume else None
+        loaded = None
+        # Checkpoint files are checked before the model and the data are built, and before anything is written.
+        if resumed_from is not None:
+            read_model_metadata(resumed_from / MODEL_FILE)
+            loaded = read_training_state(resumed_from)
+        elif cfg.model.init_from:
+            read_model_metadata(Path(cfg.model.init_from))
 
         seed_everything(cfg.run.seed)  # identical initial weights on every rank
         parts = factory(cfg)
@@ -168,15 +143,9 @@ class _Trainer:
         self.state = TrainState()
         seed_everything(cfg.run.seed + 1000003 * info.rank)  # independent model randomness per rank
 
-        resumed_from = last if resume else None
-        if resumed_from is not None:
-            load_model_weights(self.model, resumed_from / "model.safetensors", model_name=parts.model_name)
-            loaded = read_training_state(resumed_from)
-            self.optimizer.load_state_dict(loaded.optimizer)
-            self.state = loaded.train
-            if loaded.rng:
-                saved_world = max(loaded.rng) + 1
-                restore_rng(loaded.rng[info.rank % saved_world], device)
+        if resumed_from is not None and loaded is not None:  # (both set together above)
+            load_model_weights(self.model, resumed_from / MODEL_FILE, model_name=parts.model_name)
+            self._restore(resumed_from, loaded)
         elif cfg.model.init_from:
             load_model_weights(self.model, Path(cfg.model.init_from), model_name=parts.model_name)
         self.ddp = self.model
@@ -185,11 +154,11 @@ class _Trainer:
                 self.model, device_ids=[device.index] if device.type == "cuda" else None,
                 find_unused_parameters=cfg.run.find_unused_parameters)
 
-        self.log = _RunLog(run_dir=run_dir, enabled=info.is_main, tensorboard=cfg.run.tensorboard,
-                           purge_step=self.state.step + 1 if resumed_from is not None else None)
+        self.log = RunLog(run_dir=run_dir, enabled=info.is_main, tensorboard=cfg.run.tensorboard,
+                          purge_step=self.state.step + 1 if resumed_from is not None else None)
         if info.is_main:
             if resumed_from is not None and (run_dir / "config.yaml").is_file():
-                changed = _changed_keys((run_dir / "config.yaml").read_text(), self.config_yaml)
+                changed = _changed_or_unreadable(run_dir / "config.yaml", self.config_yaml)
                 if changed:
                     self.log.info(f"note: resuming with settings that differ from {run_dir / 'config.yaml'}: "
                                   + ", ".join(changed[:12]) + (" ..." if len(changed) > 12 else ""))
@@ -209,6 +178,19 @@ class _Trainer:
                                         shuffle=True, seed=cfg.run.seed)
         self.last_metrics: dict[str, float] = {}
         self.pending_best = False
+
+    def _restore(self, folder: Path, loaded: LoadedState) -> None:
+        """Optimiser, train position and this rank's RNG states from a checked training state."""
+        where = folder / "state.safetensors"
+        check_optimizer_state(where, loaded.optimizer, self.optimizer)
+        try:
+            self.optimizer.load_state_dict(loaded.optimizer)
+            if loaded.rng:
+                restore_rng(loaded.rng[self.info.rank % len(loaded.rng)], self.device)
+        except (ValueError, TypeError, KeyError, RuntimeError, OverflowError) as exc:  # what torch / random raise
+            raise CheckpointError(f"{where}: cannot restore the training state ({type(exc).__name__}: "
+                                  f"{short_text(str(exc))})") from None
+        self.state = loaded.train
 
     # -------------------------------------------------------------------------------------------- loop
     def fit(self) -> TrainSummary:
