@@ -23,7 +23,7 @@ from typing import Iterator, Literal, Sequence
 import torch
 import torch.nn.functional as F
 
-import bm2cp.models.detector as detector
+import bm2cp.models.collaboration as collaboration
 import bm2cp.models.lidar.pillars as pillars
 from bm2cp.models.camera.image_encoder import ImageEncoder, ImageFeatures
 from bm2cp.models.fusion.attention import AttentionFusion, CellAttention, channel_norm
@@ -339,7 +339,7 @@ _PATCHES = (
     (CellAttention, "scores", attention_scores),
     (CellAttention, "forward", attention_forward),
     (AttentionFusion, "forward", attention_fusion_forward),
-    (detector, "receive_bev", receive_bev),
+    (collaboration, "receive_bev", receive_bev),
     (ImageEncoder, "forward", image_encoder_forward),
     (HeteroAgentAttention, "forward", hmsa_forward),
 )

@@ -21,7 +21,7 @@ from typing import Literal, Sequence
 
 import torch
 
-from bm2cp.models.parts import BEVGridSpec
+from bm2cp.geometry.grid import BEVGridSpec
 
 
 @dataclass

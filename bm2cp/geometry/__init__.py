@@ -1,1 +1,1 @@
-"""Geometry: poses and rigid transforms, boxes and corners, rotated BEV IoU and NMS."""
+"""Geometry: poses and rigid transforms, the BEV grid, boxes and corners, rotated BEV IoU and NMS."""

@@ -54,16 +54,6 @@ def matrix_to_carla(matrix: np.ndarray) -> np.ndarray:
     return np.array([m[0, 3], m[1, 3], m[2, 3], roll, yaw, pitch])
 
 
-def rotation_translation_to_matrix(rotation: np.ndarray | list, translation: np.ndarray | list) -> np.ndarray:
-    """DAIR-style `rotation` (3x3) and `translation` (3 or 3x1) -> 4x4 float64."""
-    r = np.asarray(rotation, dtype=np.float64).reshape(3, 3)
-    t = np.asarray(translation, dtype=np.float64).reshape(3)
-    m = np.eye(4)
-    m[:3, :3] = r
-    m[:3, 3] = t
-    return m
-
-
 def matrix_to_rotation_translation(matrix: np.ndarray) -> tuple[list[list[float]], list[list[float]]]:
     """4x4 -> (`rotation` 3x3 nested list, `translation` 3x1 nested list), the DAIR JSON layout."""
     m = np.asarray(matrix, dtype=np.float64)
@@ -83,12 +73,6 @@ def transform_points(points: np.ndarray, transform: np.ndarray) -> np.ndarray:
     # einsum instead of matmul: BLAS threading makes a (N,3)x(3,3) product slow when the cores are busy.
     out[:, :3] = (np.einsum("ij,nj->ni", t[:3, :3], pts[:, :3].astype(np.float64)) + t[:3, 3]).astype(pts.dtype)
     return out
-
-
-def yaw_of(matrix: np.ndarray) -> float:
-    """Heading (radians, counter-clockwise about z) of a 4x4 pose's x axis projected to the ground plane."""
-    m = np.asarray(matrix, dtype=np.float64)
-    return float(np.arctan2(m[1, 0], m[0, 0]))
 
 
 def pose_from_xyz_yaw(x: float, y: float, z: float, yaw: float) -> np.ndarray:

@@ -1,10 +1,11 @@
 """Typed settings of the BM2CP model (the zoo's ``params`` mapping), with the ablation switches of Table 3.
 
-The shared detector sections (grid, pillars, backbone, head, fusion) are DETECTOR's
-(:mod:`bm2cp.models.config`, preset ``pointpillars_<scale>.yaml``); ``bm2cp_<scale>.yaml`` overlays them and adds
-the BM2CP sections; ``params`` overlay both. ``scale``: ``lite`` (CPU) or ``full`` (the paper's settings,
-REFERENCES.md sections 4-5). Ablations: ``modal.strategy`` biased / equal / none (Table 3a),
-``camera.depth_mode`` none / ego / all (Table 3b), ``collab.strategy`` attention / max / concat (Table 3c).
+The shared detector sections (grid, pillars, backbone, head, fusion) are those of :mod:`bm2cp.models.config`
+(preset ``pointpillars_<scale>.yaml``); ``bm2cp_<scale>.yaml`` overlays them and adds the BM2CP sections;
+``params`` overlay both. ``scale``: ``lite`` (CPU) or ``full`` (the paper's settings: the field's PointPillars
+and its Lift-Splat-Shoot camera branch, ``bm2cp_full.yaml``). Ablations: ``modal.strategy`` biased / equal /
+none (Table 3a), ``camera.depth_mode`` none / ego / all (Table 3b), ``collab.strategy`` attention / max /
+concat (Table 3c).
 """
 
 from __future__ import annotations
@@ -106,7 +107,7 @@ class CollabSettings:
     strategy: Literal["attention", "max", "concat"] = "attention"
 
 
-#: Top-level keys of the BM2CP sections; every other key belongs to DETECTOR's :class:`DetectorConfig`.
+#: Top-level keys of the BM2CP sections; every other key belongs to :class:`DetectorConfig`.
 BM2CP_SECTIONS = ("camera", "modal", "preference", "collab")
 
 

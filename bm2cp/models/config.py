@@ -1,9 +1,10 @@
 """Typed settings of the PointPillars-family detectors, read from ``bm2cp/configs/models/pointpillars_<scale>.yaml``.
 
-Two scales: ``full`` is REFERENCES.md section 4 (OPV2V range at 0.4 m pillars, ResNet [3, 4, 5] backbone,
-head at stride 2, i.e. 0.8 m anchors); ``lite`` is the CPU scale of interfaces.md (0.8 m pillars, 128 x 64)
-with a narrower backbone whose output keeps stride 1, so that the head (and the collaborative fusion) work
-on the same 0.8 m cells as ``full`` and anchor assignment sees the same number of positives per object.
+Two scales: ``full`` (``pointpillars_full.yaml``) is the field's PointPillars setting (Lang et al., CVPR 2019;
+OPV2V range at 0.4 m pillars, as in OpenCOOD's configs) with a ResNet [3, 4, 5] backbone and the head at stride
+2, i.e. 0.8 m anchors; ``lite`` (``pointpillars_lite.yaml``) is this package's CPU scale (0.8 m pillars,
+128 x 64) with a narrower backbone whose output keeps stride 1, so that the head (and the collaborative fusion)
+work on the same 0.8 m cells as ``full`` and anchor assignment sees the same number of positives per object.
 """
 
 from __future__ import annotations
@@ -85,8 +86,8 @@ class CommConfig:
 
     ``confidence_input``: the maps the detection head scores for the confidence map, ``fused_alone`` (each
     agent's map through the collaborative fusion on its own, what the head is trained on) or ``features``
-    (the raw map, as selected before 2026-12-16). Training selects a random top-K, so either works with the
-    same weights. See ``CollaborativeDetector``.
+    (the raw map, Where2comm's own choice). Training selects a random top-K, so either works with the same
+    weights. See :class:`~bm2cp.models.collaboration.FeatureFusion`.
     """
 
     threshold: float = 0.01
@@ -157,10 +158,11 @@ class DistillConfig:
     the working directory); needed for training only. ``weight``: lambda on the per-cell KL divergence
     ``sum_c p_T log(p_T / p_S)``, averaged over cells; 0 trains the student without a teacher.
 
-    The default is the field's lambda = 1e4 ([BM] ``dair_disconet.yaml``, [HEAL] ``lidar_disco.yaml``), which
-    multiplies ``nn.KLDivLoss``'s mean over *elements*, i.e. the per-cell KL divided by C = 256 ([HEAL]'s fused
-    channels, ours at full scale): 1e4 / 256 per cell. Stated per cell, the weight against the detection loss
-    does not change with the channel count (the lite scale's 96 channels would otherwise get 2.7x more).
+    The default is the field's lambda = 1e4 (the BM2CP release, github.com/byzhaoAI/BM2CP,
+    ``dair_disconet.yaml``; HEAL, github.com/yifanlu0227/HEAL, ``lidar_disco.yaml``), which multiplies
+    ``nn.KLDivLoss``'s mean over *elements*, i.e. the per-cell KL divided by C = 256 (HEAL's fused channels,
+    ours at full scale): 1e4 / 256 per cell. Stated per cell, the weight against the detection loss does not
+    change with the channel count (the lite scale's 96 channels would otherwise get 2.7x more).
     """
 
     teacher: str = ""

@@ -1,7 +1,8 @@
 """DiscoNet's knowledge distillation (Li et al., NeurIPS 2021, Sec. 3.3): a frozen early-fusion teacher's BEV
 map supervises the student's fused ego map, cell by cell.
 
-Teacher ([BM] ``point_pillar_disconet_teacher.py``, ``tools/train_w_kd.py``): the same PointPillars network
+Teacher ([BM], the authors' BM2CP release github.com/byzhaoAI/BM2CP: ``point_pillar_disconet_teacher.py``,
+``tools/train_w_kd.py``): the same PointPillars network
 trained first as early fusion (the zoo's ``early``, run ``lite-early``), on the point clouds of the *same*
 agents as the student's sample, merged in the ego frame with the *clean* poses (``samples[b].to_ego_clean``,
 augmentation applied; the shared ``to_ego`` when the batch carries no samples), as [BM]'s teacher dataset

@@ -126,7 +126,7 @@ def test_camera_occupancy_is_the_frustum_not_the_depth_mass():
     got, ref = a.occupancy[:, 0].bool().numpy(), ref.any(axis=1)
     # float32 cell centres vs float64: cells on a frustum face may flip either way.
     assert ref.sum() > 1000 and int((got != ref).sum()) <= 0.01 * ref.sum()
-    # Covered cells include cells with (almost) no depth mass: the old "mass > 0.01" rule would drop them.
+    # Covered cells include cells with (almost) no depth mass: a "mass > 0.01" rule would drop them.
     assert float((a.occupancy[:, 0] > 0).float().mean()) > float((a.bev.norm(dim=1) > 1e-2 * a.bev.norm(dim=1).max()).float().mean())
 
 

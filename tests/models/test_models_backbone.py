@@ -64,8 +64,9 @@ def test_full_stages_share_one_offset(y0, x0):
 
 
 def test_corner_upsampling_shifts_stages_by_half_their_stride():
-    # OpenCOOD's kernel-u transposed convs (kept for older weights): a stride-S stage shows up (S - 1) / 2 cells
-    # further along +y and +x than its input, the offset that turns with a collaborator's heading after the warp
+    # OpenCOOD's kernel-u transposed convs (to load weights trained with them): a stride-S stage shows up
+    # (S - 1) / 2 cells further along +y and +x than its input, the offset that turns with a collaborator's heading
+    # after the warp
     net = _linear_box_filter(ResNetBEVBackbone(in_channels=1, layers=(1, 1, 1), strides=(1, 2, 2),
                                                filters=(2, 2, 2), upsample_strides=(1, 2, 4),
                                                upsample_filters=(1, 1, 1), shrink_channels=None,

@@ -11,7 +11,6 @@ import pytest
 import torch
 
 from bm2cp.errors import ConfigError
-from bm2cp.models.comm.message import total_elements
 from bm2cp.models.comm.when2com import When2comCommunication
 from bm2cp.models.fusion.when2com import When2comFusion
 from bm2cp.models.parts import AgentContext, AgentFeatures, BEVGridSpec
@@ -86,7 +85,8 @@ def test_pruned_collaborators_send_no_map_and_are_not_counted():
     assert [m.sender for m in bev] == kept
     assert (out.mask[pruned] == 0).all() and (out.mask[[0] + kept] == 1).all()
     c, ny, nx = feats.bev.shape[1:]
-    assert total_elements(out.messages[0]) == 4 * (4 + 1) + len(kept) * c * ny * nx  # requests, matches, maps
+    # requests, matches, maps
+    assert sum(m.num_elements for m in out.messages[0]) == 4 * (4 + 1) + len(kept) * c * ny * nx
     comm.train()  # training stays soft and every collaborator sends
     trained = _run(comm, feats, rl)
     assert [m.sender for m in trained.messages[0] if m.kind == "bev"] == [1, 2, 3, 4]

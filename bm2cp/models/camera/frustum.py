@@ -7,7 +7,8 @@ whose centre is ``u = s*j + (s - 1) / 2``, ``v = s*i + (s - 1) / 2``. The same b
 :mod:`bm2cp.models.depth.projection` assigns a LiDAR point to, so lifting and projected depth agree.
 
 The intrinsics are those of the resized image (``CameraBatch.intrinsics``), so the rays cover the whole field of
-view (the authors' release kept the original intrinsics after resizing, see REFERENCES.md section 6).
+view (the authors' BM2CP release, github.com/byzhaoAI/BM2CP, kept the original intrinsics after resizing, so its
+lifted rays cover only the top-left part of the image).
 """
 
 from __future__ import annotations

@@ -45,7 +45,7 @@ from bm2cp.data.sample import Batch
 from bm2cp.models.camera.depth_bins import BinMode, DepthBins
 from bm2cp.models.camera.frustum import frustum_coverage, frustum_points
 from bm2cp.models.camera.image_encoder import ImageEncoder
-from bm2cp.models.camera.splat import BEVGrid, cell_index, scatter_cells
+from bm2cp.models.camera.splat import cell_index, scatter_cells
 from bm2cp.models.depth.cooperative import CooperativeDepth, DepthMode, ShareWith
 from bm2cp.models.parts import BEVGridSpec, CameraEncoder, CameraFeatures
 
@@ -105,10 +105,9 @@ class LiftSplatEncoder(CameraEncoder):
         if not z_lo < z_hi:
             raise ValueError(f"camera z_range: need z_min < z_max, got {z_lo}, {z_hi}")
         self.z_range = (float(z_lo), float(z_hi))
-        self._bev = BEVGrid.from_range(grid.pc_range, grid.voxel_size[0], grid.voxel_size[1])
         ny, nx = grid.shape
-        ys = self._bev.y_min + (torch.arange(ny, dtype=torch.float64) + 0.5) * self._bev.vy
-        xs = self._bev.x_min + (torch.arange(nx, dtype=torch.float64) + 0.5) * self._bev.vx
+        ys = grid.pc_range[1] + (torch.arange(ny, dtype=torch.float64) + 0.5) * grid.voxel_size[1]
+        xs = grid.pc_range[0] + (torch.arange(nx, dtype=torch.float64) + 0.5) * grid.voxel_size[0]
         yy, xx = torch.meshgrid(ys, xs, indexing="ij")
         # (ny * nx, 2) cell centres (x, y), row-major like the BEV maps.
         self.register_buffer("cell_centres", torch.stack([xx, yy], dim=-1).reshape(-1, 2).float(), persistent=False)
@@ -199,7 +198,7 @@ class LiftSplatEncoder(CameraEncoder):
             intrinsics=intrinsics.float(), cam_to_lidar=cam_to_lidar.float(), depths=self.bins.centers,
             h=h, w=w, stride=stride,
         ).reshape(-1, 3)  # (M * D * h * w, 3), geometry needs no gradient
-        grid = self._bev
+        grid = self.grid
         cam_of_point = torch.div(torch.arange(pts.shape[0], device=pts.device), d * h * w, rounding_mode="floor")
         flat = cell_index(points=pts, group=agent.index_select(0, cam_of_point), grid=grid, z_range=self.z_range)
         # A straight ray meets a cell's (convex) box in one segment and the bin centres increase in depth, so a

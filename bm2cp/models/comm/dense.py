@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import torch
 
-from bm2cp.models.comm.message import pack_collaborators
-from bm2cp.models.parts import AgentFeatures, CommOutput, Communication, sample_offsets
+from bm2cp.models.comm.send import send_cells
+from bm2cp.models.parts import AgentFeatures, CommOutput, Communication
 
 
 class DenseCommunication(Communication):
@@ -22,12 +22,4 @@ class DenseCommunication(Communication):
         to_ego: torch.Tensor,
         confidence: torch.Tensor | None = None,
     ) -> CommOutput:
-        a = features.num_agents
-        ny, nx = features.grid.shape
-        is_ego = torch.zeros(a, dtype=torch.bool, device=features.bev.device)
-        offsets = sample_offsets(record_len)
-        is_ego[offsets] = True
-        sends = (features.valid | is_ego).to(features.bev.dtype)
-        mask = sends.view(a, 1, 1, 1).expand(a, 1, ny, nx).contiguous()
-        messages = pack_collaborators(bev=features.bev, to_ego=to_ego, record_len=record_len, sends=features.valid)
-        return CommOutput(mask=mask, messages=messages)
+        return send_cells(features, record_len=record_len, to_ego=to_ego, selection=None)

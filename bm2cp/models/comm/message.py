@@ -130,7 +130,8 @@ def pack_to_ego(
     senders: Sequence[int],
     masks: torch.Tensor | None = None,
 ) -> list[Message]:
-    """The bev messages to the ego of one sample, one per sender, in the order of ``senders``.
+    """The bev messages to the ego of one sample, one per sender, in the order of ``senders`` (the one packing
+    path of BEV communication: :func:`bm2cp.models.comm.send.send_cells` and When2com call it).
 
     Args:
         bev: (A_tot, C, ny, nx) every agent's map (own frames).
@@ -146,41 +147,7 @@ def pack_to_ego(
     ]
 
 
-def pack_collaborators(
-    *,
-    bev: torch.Tensor,
-    to_ego: torch.Tensor,
-    record_len: torch.Tensor,
-    sends: torch.Tensor | None,
-    masks: torch.Tensor | None = None,
-) -> list[list[Message]]:
-    """Per sample, the bev messages of its collaborators (agents 1..n-1, in order) to its ego.
-
-    Args:
-        bev, to_ego, masks: as :func:`pack_to_ego` (``masks`` None: dense messages).
-        record_len: (B,) agents per sample.
-        sends: (A_tot,) bool, the agents that send (an ego row is ignored); None: every collaborator.
-    """
-    flags = None if sends is None else sends.tolist()
-    messages: list[list[Message]] = []
-    start = 0
-    for n in record_len.tolist():
-        rows = [row for row in range(start + 1, start + int(n)) if flags is None or flags[row]]
-        messages.append(pack_to_ego(bev=bev, to_ego=to_ego, start=start, senders=rows, masks=masks))
-        start += int(n)
-    return messages
-
-
-def total_elements(messages: Sequence[Message]) -> int:
-    """Total transmitted numbers (values + indices) of some messages."""
-    return sum(m.num_elements for m in messages)
-
-
 def total_nonzero(messages: Sequence[Message]) -> int:
     """Total non-zero transmitted values (L0) of some messages."""
     return sum(m.num_nonzero for m in messages)
 
-
-def total_bytes(messages: Sequence[Message]) -> int:
-    """Total transmitted bytes of some messages."""
-    return sum(m.num_bytes for m in messages)

@@ -12,8 +12,8 @@ from __future__ import annotations
 
 import torch
 
-from bm2cp.models.comm.message import pack_collaborators
-from bm2cp.models.parts import AgentFeatures, CommOutput, Communication, sample_offsets
+from bm2cp.models.comm.send import send_cells
+from bm2cp.models.parts import AgentFeatures, CommOutput, Communication
 
 
 class OccupiedCommunication(Communication):
@@ -29,10 +29,4 @@ class OccupiedCommunication(Communication):
         to_ego: torch.Tensor,
         confidence: torch.Tensor | None = None,
     ) -> CommOutput:
-        bev = features.bev
-        valid = features.valid.to(bev.device)
-        mask = (features.occupancy > 0).to(bev.dtype) * valid.to(bev.dtype).view(-1, 1, 1, 1)
-        offsets = sample_offsets(record_len)
-        mask[offsets] = 1.0
-        messages = pack_collaborators(bev=bev, to_ego=to_ego, record_len=record_len, sends=valid, masks=mask)
-        return CommOutput(mask=mask, messages=messages)
+        return send_cells(features, record_len=record_len, to_ego=to_ego, selection=features.occupancy > 0)

@@ -10,7 +10,8 @@
    confidence, max over anchors, given by the detector as ``confidence`` (the release's choice).
 3. *Binary mask* ``M = importance > T``; a collaborator sends only the masked cells, as an explicit sparse
    ``"bev"`` :class:`Message` (cell indices ``iy * nx + ix`` and their (K, C) features in its own frame, with its
-   shared sender -> ego transform). The ego uses its whole map and sends nothing to itself.
+   shared sender -> ego transform). The ego uses its whole map and sends nothing to itself; a collaborator
+   without features (neither of the model's sensors) sends nothing (:func:`~bm2cp.models.comm.send.send_cells`).
 
 The mask is a hard selection in training and testing alike (the release's "even agents send everything" left over
 from Where2comm is not reproduced); gradients flow through the sent values, not the selection.
@@ -21,8 +22,8 @@ from __future__ import annotations
 import torch
 
 from bm2cp.models.comm.importance import ImportanceHead
-from bm2cp.models.comm.message import pack_collaborators
-from bm2cp.models.parts import AgentFeatures, CellModality, CommOutput, Communication, sample_offsets
+from bm2cp.models.comm.send import send_cells
+from bm2cp.models.parts import AgentFeatures, CellModality, CommOutput, Communication
 
 
 class PreferenceCommunication(Communication):
@@ -90,10 +91,5 @@ class PreferenceCommunication(Communication):
         modality = features.modality
         if modality is not None and tuple(modality.shape) != (a, 1, ny, nx):
             raise ValueError(f"modality {tuple(modality.shape)} does not match features {(a, 1, ny, nx)}")
-        thresholds = self.preference_map(modality, (a, 1, ny, nx), bev.device)
-        mask = (confidence.detach() > thresholds) & features.valid.view(-1, 1, 1, 1)
-        egos = sample_offsets(record_len)
-        mask[egos] = True
-        # Every collaborator packs its masked cells: an invalid one's mask is empty, so it sends an empty message.
-        messages = pack_collaborators(bev=bev, to_ego=to_ego, record_len=record_len, sends=None, masks=mask)
-        return CommOutput(mask=mask.to(bev.dtype), messages=messages, importance=logits)
+        selection = confidence.detach() > self.preference_map(modality, (a, 1, ny, nx), bev.device)
+        return send_cells(features, record_len=record_len, to_ego=to_ego, selection=selection, importance=logits)

@@ -1,5 +1,6 @@
 """When2com's handshake communication (Liu et al., CVPR 2020, Sec. 3; GT-RIPL/MultiAgentPerception
-``MIMOcom``; OpenCOOD-style version: BM2CP ``when2com_modules/when2com.py``, REFERENCES.md sec. 10.1).
+``MIMOcom``; OpenCOOD-style version: the BM2CP release's ``models/when2com_modules/when2com.py``, the same code as
+HEAL's ``fuse_modules/when2com_fuse.py``).
 
 Key / query generation: every agent encodes *its own* map (its own frame: the original computes keys on each
 agent's own observation, and a key never leaves its agent) with conv3x3-BN-ReLU layers (``encoder_channels``,

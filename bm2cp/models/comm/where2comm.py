@@ -16,8 +16,8 @@ from __future__ import annotations
 import torch
 import torch.nn.functional as F
 
-from bm2cp.models.comm.message import pack_collaborators
-from bm2cp.models.parts import AgentFeatures, CommOutput, Communication, sample_offsets
+from bm2cp.models.comm.send import send_cells
+from bm2cp.models.parts import AgentFeatures, CommOutput, Communication
 
 
 def gaussian_kernel(size: int, sigma: float) -> torch.Tensor:
@@ -73,11 +73,6 @@ class Where2commCommunication(Communication):
     ) -> CommOutput:
         if confidence is None:
             raise ValueError("Where2comm communication needs the per-agent confidence maps")
-        sel = self.selection(confidence) * features.valid.to(confidence.dtype).view(-1, 1, 1, 1)
-        offsets = sample_offsets(record_len)
-        sel[offsets] = 1.0
-        messages = pack_collaborators(bev=features.bev, to_ego=to_ego, record_len=record_len, sends=features.valid,
-                                      masks=sel)
-        return CommOutput(mask=sel, messages=messages)
+        return send_cells(features, record_len=record_len, to_ego=to_ego, selection=self.selection(confidence))
 
 

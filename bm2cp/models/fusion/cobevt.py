@@ -11,7 +11,7 @@ The agents' maps of a sample, already in its ego frame, form a (A, H, W) volume 
    the whole map in one step.
 The head is the mean over the sample's agents, then LayerNorm and Linear (per cell).
 
-Choices (REFERENCES.md sec. 10.4):
+Choices (relative to OpenCOOD's ``swap_fusion_modules.py``):
 - Key mask per agent and cell: the received mask (0 outside a collaborator's view), the ego's all ones; as
   OpenCOOD's ROI / CAV mask. Agents of other samples are padding slots whose keys are always masked.
 - The head averages the agents present in the sample (any received cell; the ego always), not OpenCOOD's L = 5

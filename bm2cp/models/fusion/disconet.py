@@ -3,14 +3,16 @@
 Every agent j of a sample (the ego included) gets one weight per BEV cell from an edge network on its map and
 the ego's, both already in the ego frame: ``w_j = ReLU(PixelWeight([F_j; F_0]))``, 1x1 convs ``2C -> 128 -> 32
 -> 8 -> 1`` with BatchNorm and ReLU between them ([BM] ``PixelWeightLayer``, [HEAL] ``DiscoFusion``; the field's
-final ReLU kept). The weights are normalised over the agents at each cell, ``A_j = softmax_j(w_j)``, and the
-fused map is ``F~ = sum_j A_j * F_j``. It is trained with the task loss plus the distillation of
-:mod:`bm2cp.models.distill`; communication is dense (every collaborator sends its whole map).
+final ReLU kept; [BM]: the authors' BM2CP release, github.com/byzhaoAI/BM2CP, ``models/point_pillar_disconet.py``;
+[HEAL]: github.com/yifanlu0227/HEAL, ``fuse_modules/fusion_in_one.py``). The weights are normalised over the
+agents at each cell, ``A_j = softmax_j(w_j)``, and the fused map is ``F~ = sum_j A_j * F_j``. It is trained with
+the task loss plus the distillation of :mod:`bm2cp.models.distill`; communication is dense (every collaborator
+sends its whole map).
 
 Frames. The fusion input is already warped into each sample's ego frame (:func:`receive_bev`), so ``F_j`` is
 DiscoNet's ``F^_{j->0}``.
 
-Choices (REFERENCES.md sec. 10.3):
+Choices (where [BM], [HEAL] and the original, coperception's ``DiscoNet.py``, differ or say nothing):
 - The softmax runs over the agents that hold data at the cell: a collaborator's cells outside its view, a
   collaborator that sent nothing (no sensor) and the padding slots of smaller samples get weight 0. [BM] /
   [HEAL] softmax over all N warped maps, so a zero (out-of-view) map takes weight from the ego wherever it

@@ -28,7 +28,3 @@ def preferred_category(categories: torch.Tensor, *, z_dim: int = 1) -> torch.Ten
     """Preferred voxel category of each cell: the maximum over the Z dimension (kept with size 1)."""
     return categories.amax(dim=z_dim, keepdim=True)
 
-
-def category_masks(categories: torch.Tensor) -> dict[CellModality, torch.Tensor]:
-    """One boolean mask per category."""
-    return {c: categories == int(c) for c in CellModality}

@@ -7,10 +7,10 @@ The output is a per-cell linear layer (1x1 conv) on the ego's final state.
 
 Frames. The fusion input is already warped into each sample's ego frame, so every node state lives on the ego
 grid and the warp ``h_j -> frame of i`` is the identity; ``M_j`` is j's received mask (0 outside its view). This
-is OpenCOOD's V2VNet with ``proj_first`` (REFERENCES.md sec. 10.2), whose pairwise transforms are identities
+is OpenCOOD's V2VNet with ``proj_first`` (``models/fuse_modules/v2v_fuse.py``), whose pairwise transforms are identities
 and whose node states, as here, cover only the ego's range.
 
-Choices (REFERENCES.md sec. 10.2, the "faithful variant"):
+Choices (faithful to the paper where OpenCOOD departs from it):
 - A true ConvGRU (Ballas et al. 2016): ``h_i`` is the hidden state and ``m_i`` the input, as the paper; OpenCOOD
   feeds ``[h_i; m_i]`` as input with a zero hidden state, which makes its GRU a gated feed-forward layer.
 - Messages are masked by the sender's view (paper: "masked to the overlapping field of view"); OpenCOOD with

@@ -1,5 +1,5 @@
 """V2X-ViT fusion (Xu et al., ECCV 2022, Sec. 3; OpenCOOD ``v2xvit_basic.py``, ``hmsa.py``, ``mswin.py``,
-``split_attn.py``; REFERENCES.md sec. 10.5) as a collaborative fusion.
+``split_attn.py``) as a collaborative fusion.
 
 The agents' maps of a sample, already warped into its ego frame by the receiver (the spatial part of the
 paper's STCM), are (H, W) maps of C-channel tokens, one per agent.
@@ -22,7 +22,8 @@ Choices:
   paper describes; OpenCOOD's ``emb.requires_grad = False`` sets a module attribute, leaving its table trained.
 - HMSA's key mask is the received mask (0 outside a collaborator's view), the ego's all ones: OpenCOOD's ROI x
   CAV mask. Agents of other samples are padding slots whose keys are always masked. Real infrastructure flags
-  and delays come from the batch (``AgentContext``); the BM2CP / HEAL releases zero them (REFERENCES.md).
+  and delays come from the batch (``AgentContext``); the BM2CP and HEAL releases (github.com/byzhaoAI/BM2CP,
+  github.com/yifanlu0227/HEAL) zero them, which makes every agent a vehicle without delay.
 - MSwin: one bias table per branch shared by its heads, as OpenCOOD, started at N(0, 0.02^2) (Swin's init;
   OpenCOOD: N(0, 1)). H and W are zero-padded per branch to multiples of its window, the padded cells masked
   as keys and cropped (OpenCOOD requires divisible maps); split attention pools the real cells only.

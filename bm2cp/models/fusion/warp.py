@@ -2,7 +2,7 @@
 
 A map on grid G in frame ``src`` is resampled onto the same grid G in frame ``dst``: the output cell centred
 at ``p_dst`` reads the input at ``p_src = T_src_to_dst^-1 p_dst`` (BEV: the x/y rows of the 4x4, i.e. yaw and
-translation; roll/pitch/z are dropped). Grid orientation (interfaces.md): column ix <-> x, row iy <-> y,
+translation; roll/pitch/z are dropped). Grid orientation (:mod:`bm2cp.geometry.grid`): column ix <-> x, row iy <-> y,
 index 0 at the range minimum, which is exactly ``grid_sample``'s normalised -1 with ``align_corners=False``,
 so no axis flip is needed. Cells that read outside the source map get zeros.
 """

@@ -1,12 +1,13 @@
 """PointPillars anchor head: 1x1 conv classification, box and direction branches; targets, loss, decoding.
 
-Loss (REFERENCES.md section 4 / OpenCOOD's PointPillar loss): sigmoid focal loss (alpha 0.25, gamma 2) over
-positive and negative anchors, weight 1; smooth-L1 (beta 1/9) on the residuals of positives with the sine
-yaw difference, weight 2; 2-bin direction cross-entropy on positives, weight 0.2. Each sample's sums are
-normalised by its number of positives (at least 1), then averaged over samples.
+Loss (PointPillars, Lang et al., CVPR 2019, as OpenCOOD's ``loss/point_pillar_loss.py`` computes it): sigmoid
+focal loss (alpha 0.25, gamma 2) over positive and negative anchors, weight 1; smooth-L1 (beta 1/9) on the
+residuals of positives with the sine yaw difference, weight 2; 2-bin direction cross-entropy on positives,
+weight 0.2. Each sample's sums are normalised by its number of positives (at least 1), then averaged over
+samples.
 Decoding: sigmoid score > 0.2, at most ``pre_nms_max`` best anchors (a speed cap, 1000 by default, far above
-the 100 kept), direction-corrected yaw in [-pi, pi), rotated BEV NMS at IoU 0.15 (GEOMETRY's
-:func:`rotated_nms`), at most 100 boxes, centres inside the grid's x/y range.
+the 100 kept), direction-corrected yaw in [-pi, pi), rotated BEV NMS at IoU 0.15
+(:func:`bm2cp.geometry.nms.rotated_nms`), at most 100 boxes, centres inside the grid's x/y range.
 """
 
 from __future__ import annotations

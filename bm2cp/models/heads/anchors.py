@@ -3,8 +3,8 @@
 Anchors: ``K`` per BEV cell (one per yaw in ``yaws``), centred on the cell centre at height ``z``, laid out
 (ny, nx, K, 7) so that the head's (K, ny, nx) channel maps flatten to the same order after a permute.
 
-Box coder (REFERENCES.md section 4): with ``d = sqrt(l_a^2 + w_a^2)``,
-``(dx/d, dy/d, dz/h_a, log(l/l_a), log(w/w_a), log(h/h_a), yaw - yaw_a)``.
+Box coder (VoxelNet's residuals, Zhou & Tuzel, CVPR 2018, Sec. 2.2, kept by SECOND and PointPillars): with
+``d = sqrt(l_a^2 + w_a^2)``, ``(dx/d, dy/d, dz/h_a, log(l/l_a), log(w/w_a), log(h/h_a), yaw - yaw_a)``.
 """
 
 from __future__ import annotations

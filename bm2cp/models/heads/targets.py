@@ -2,7 +2,8 @@
 
 An anchor is positive when its IoU with some GT is > ``pos_iou`` (0.6), or when it is (one of, on ties) the
 best anchor of a GT with non-zero IoU; negative when its best IoU is < ``neg_iou`` (0.45) and it is not
-positive; otherwise ignored. IoU is GEOMETRY's :func:`aligned_bev_iou` (standup rectangles), as the field does.
+positive; otherwise ignored. IoU is :func:`bm2cp.geometry.iou.aligned_bev_iou` (standup rectangles), as the
+field does.
 Direction targets: bin ``floor(limit_period(yaw_gt - dir_offset, 0, 2 pi) / pi)`` of 2 bins.
 """
 
