@@ -5,13 +5,14 @@ Layout (little endian)::
 
     header   magic "BM2X" | version u16 | kind u8 | flags u8 | value code u8 | index coding u8
              | shape ndim u8 | values ndim u8 | sender u32 | receiver u32 | timestamp_ns u64 | grid id u32
-             | pose 12 x f64 (sender LiDAR -> world, the top 3 rows of the 4x4) | count u32
+             | pose 12 x f64 (the top 3 rows of the 4x4 sender -> receiver LiDAR transform) | count u32
              | index bytes u32 | value bytes u32
     body     shape dims u32[] | values dims u32[] | index block | value block
     trailer  CRC-32 (zlib) of header + body | HMAC-SHA256 tag of all before it (when flags bit 0 is set)
 
-The relative transform is not on the wire: a receiver derives it from the sender's pose and its own. Every
-length in the header is checked against the frame before anything is allocated, so a decode's memory is bounded
+The pose is the message's ``transform``, the relative pose every method shares (the sender computes it from
+the broadcast poses); float32 transforms travel exactly in the float64 field. Every length in the header is
+checked against the frame before anything is allocated, so a decode's memory is bounded
 by the frame's size; any inconsistency raises :class:`MalformedMessage`.
 """
 
@@ -54,23 +55,21 @@ class MalformedMessage(BM2CPError):
 
 @dataclass(frozen=True)
 class WireHeader:
-    """What travels with every message besides its payload.
+    """What travels with every message besides its payload and its pose.
 
     Attributes:
         timestamp_ns: the sensor time of the frame the message was computed from (nanoseconds).
         grid_id: :func:`grid_id` of the sender's BEV grid (a receiver refuses cells on another grid).
-        pose: (4, 4) float64 sender LiDAR -> world transform at ``timestamp_ns``.
     """
 
     timestamp_ns: int
     grid_id: int
-    pose: np.ndarray = field(default_factory=lambda: np.eye(4))
 
 
 @dataclass
 class Decoded:
-    """A decoded frame: its header, the message (``transform`` None: the receiver derives it) and whether it
-    carried an authentication tag."""
+    """A decoded frame: its header, the message (``transform`` from the pose field; the identity when the
+    sender gave none) and whether it carried an authentication tag."""
 
     header: WireHeader
     message: Message
@@ -114,7 +113,7 @@ class Codec:
             value_code = coding.code
             value_bytes = coding.encode(values.astype(np.float32), channel_axis=channel_axis(message.kind, values.ndim,
                                                                                                message.indices is None))
-        pose = np.asarray(header.pose, dtype=np.float64)
+        pose = np.eye(4) if message.transform is None else message.transform.detach().cpu().double().numpy()
         head = _HEADER.pack(
             MAGIC, VERSION, KIND_CODES[message.kind], FLAG_SIGNED if key is not None else 0, value_code,
             int(index_code), len(message.shape), values.ndim, message.sender, message.receiver, header.timestamp_ns,
@@ -166,10 +165,10 @@ class Codec:
             elif count or index_len:
                 raise MalformedMessage("index bytes on a dense message")
             message = Message(sender=sender, receiver=receiver, kind=kind, values=torch.from_numpy(values),
-                              indices=indices, shape=shape)
+                              indices=indices, shape=shape, transform=torch.from_numpy(pose).float())
         except (IndexDecodeError, ValueError) as exc:
             raise MalformedMessage(str(exc)) from None
-        return Decoded(header=WireHeader(timestamp_ns=ts, grid_id=gid, pose=pose), message=message, signed=signed,
+        return Decoded(header=WireHeader(timestamp_ns=ts, grid_id=gid), message=message, signed=signed,
                        num_bytes=len(frame))
 
     def _values(self, data: bytes, code: int, kind: str, shape: tuple[int, ...], *, sparse: bool) -> np.ndarray:

@@ -35,18 +35,19 @@ def _messages(seed: int = 0) -> list[Message]:
 
 @pytest.mark.parametrize("coding", CODINGS, ids=lambda c: c.name)
 def test_round_trip_every_kind(coding) -> None:
-    pose = np.eye(4)
-    pose[:3, 3] = [10.5, -3.25, 1.9]
-    header = WireHeader(timestamp_ns=123_456_789, grid_id=grid_id((-48, -24, -3, 48, 24, 1), (0.4, 0.4, 4)),
-                        pose=pose)
+    pose = torch.eye(4)
+    pose[:3, 3] = torch.tensor([10.5, -3.25, 1.9])
+    pose[:2, :2] = torch.tensor([[0.6, -0.8], [0.8, 0.6]])
+    header = WireHeader(timestamp_ns=123_456_789, grid_id=grid_id((-48, -24, -3, 48, 24, 1), (0.4, 0.4, 4)))
     codec = Codec(features=coding, geometry=coding)
     for msg in _messages():
+        msg.transform = pose
         frame = codec.encode(msg, header)
         out = codec.decode(frame)
         got = out.message
         assert (got.sender, got.receiver, got.kind, got.shape) == (msg.sender, msg.receiver, msg.kind, msg.shape)
         assert out.header.timestamp_ns == header.timestamp_ns and out.header.grid_id == header.grid_id
-        np.testing.assert_array_equal(out.header.pose, pose)
+        assert torch.equal(got.transform, pose)
         assert got.indices is None if msg.indices is None else torch.equal(got.indices, msg.indices)
         assert got.values.dtype == msg.values.dtype and got.values.shape == msg.values.shape
         if not msg.values.is_floating_point():

@@ -1,0 +1,137 @@
+"""``bm2cp replay``: load a checkpoint as ``bm2cp eval`` does, replay a split through the runtime, score it and
+write the result, the per-frame log and the predictions file."""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import torch
+from torch.utils.data import DataLoader
+
+from bm2cp.data.io import write_json, write_yaml
+from bm2cp.data.io.files import atomic_write_bytes
+from bm2cp.engine import builders
+from bm2cp.engine.checkpoint import load_model_weights, read_model_metadata, resolve_checkpoint
+from bm2cp.engine.distributed import env_dist_info, resolve_device
+from bm2cp.engine.evaluate import EvalRequest, default_result_path, evaluation_config
+from bm2cp.engine.evaluation import score_frames, write_predictions
+from bm2cp.engine.fusion_switch import current_strategy
+from bm2cp.eval.report import format_table
+from bm2cp.errors import ConfigError
+from bm2cp.output_paths import check_output_file
+from bm2cp.runtime.codec import Codec
+from bm2cp.runtime.replay import ChannelSettings, Replayer, summarise
+from bm2cp.runtime.values import CODINGS_BY_NAME
+
+_MIN_KEY_BYTES = 16  # an HMAC key shorter than 128 bits is refused (NIST SP 800-107: key >= security strength)
+
+
+@dataclass(kw_only=True)
+class ReplayRequest:
+    """The flags of ``bm2cp replay``."""
+
+    path: Path
+    overrides: list[str] = field(default_factory=list)
+    split: str | None = None
+    codec: str = "fp32"
+    rate_mbps: float = math.inf
+    latency_ms: float = 0.0
+    jitter_ms: float = 0.0
+    loss: float = 0.0
+    deadline_ms: float = 100.0
+    compute_ms: float = 0.0
+    key_file: Path | None = None
+    frames: int | None = None
+    seed: int = 0
+    device: str | None = None
+    save_predictions: Path | None = None
+    out: Path | None = None
+    log: Path | None = None
+
+
+@dataclass
+class ReplayReport:
+    result: dict[str, Any]
+    wire: dict[str, Any]
+    table: str
+    result_path: Path
+    log_path: Path
+
+
+def _channel(req: ReplayRequest) -> ChannelSettings:
+    for name in ("latency_ms", "jitter_ms", "deadline_ms", "compute_ms"):
+        value = getattr(req, name)
+        if not (math.isfinite(value) and value >= 0):
+            raise ConfigError(f"--{name.replace('_', '-')} {value}: must be a finite number >= 0")
+    if not req.rate_mbps > 0:
+        raise ConfigError(f"--rate-mbps {req.rate_mbps}: must be > 0 (inf: unlimited)")
+    if not 0 <= req.loss < 1:
+        raise ConfigError(f"--loss {req.loss}: must be in [0, 1)")
+    if req.frames is not None and req.frames < 1:
+        raise ConfigError(f"--frames {req.frames}: must be >= 1")
+    return ChannelSettings(rate_mbps=req.rate_mbps, latency_ms=req.latency_ms, jitter_ms=req.jitter_ms,
+                           loss=req.loss, deadline_ms=req.deadline_ms, compute_ms=req.compute_ms, seed=req.seed)
+
+
+def _key(path: Path | None) -> bytes | None:
+    if path is None:
+        return None
+    try:
+        key = path.read_bytes().strip()
+    except OSError as exc:
+        raise ConfigError(f"--key-file {path}: {exc.strerror or exc}") from None
+    if len(key) < _MIN_KEY_BYTES:
+        raise ConfigError(f"--key-file {path}: a fleet key needs at least {_MIN_KEY_BYTES} bytes, got {len(key)}")
+    return key
+
+
+def replay_checkpoint(req: ReplayRequest) -> ReplayReport:
+    """Run the replay of ``req`` (every input checked before any inference)."""
+    channel, key = _channel(req), _key(req.key_file)
+    weights, run_dir = resolve_checkpoint(req.path)
+    metadata = read_model_metadata(weights)
+    cfg = evaluation_config(EvalRequest(path=req.path, overrides=req.overrides, device=req.device, batch_size=1),
+                            metadata, str(weights))
+    split = req.split or cfg.data.test_split
+    out = req.out or default_result_path(weights, run_dir, f"{split}_replay-{req.codec}")
+    log_path = req.log or out.with_suffix(".frames.jsonl")
+    for path, what in ((out, "--out"), (log_path, "--log"), (req.save_predictions, "--save-predictions")):
+        if path is not None:
+            check_output_file(path, what)
+    device = resolve_device(cfg.run.device, env_dist_info())
+    model = builders.build_model(cfg)
+    load_model_weights(model, weights, model_name=cfg.model.name)
+    model.to(device)
+    dataset = builders.build_dataset(cfg, split, training=False, modalities=builders.model_modalities(model))
+    n = len(dataset) if req.frames is None else min(req.frames, len(dataset))
+    if n == 0:
+        raise ConfigError(f"{cfg.data.dataset_root}: split {split!r} has no frames to replay")
+    indices = list(range(n))
+    loader = DataLoader(torch.utils.data.Subset(dataset, indices), batch_size=1, shuffle=False,
+                        collate_fn=builders.build_collate(cfg), num_workers=cfg.data.num_workers)
+    replayer = Replayer(model=model, codec=Codec(features=CODINGS_BY_NAME[req.codec]), channel=channel, key=key)
+    frames, logs = replayer.run((b.to(device) for b in loader), indices)
+
+    scores = score_frames(frames, cfg.eval)
+    wire = summarise(logs)
+    setting = {"checkpoint": str(weights), "model": cfg.model.name, "split": split,
+               "collaboration": current_strategy(model), "codec": req.codec, "signed": key is not None,
+               "channel": {k: (str(v) if isinstance(v, float) and not math.isfinite(v) else v)
+                           for k, v in channel.__dict__.items()}}
+    result = {**setting, **scores.to_dict(), "wire": wire}
+    out.parent.mkdir(parents=True, exist_ok=True)
+    (write_json if out.suffix.lower() == ".json" else write_yaml)(out, result)
+    log_path.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write_bytes(log_path, "".join(json.dumps(log.to_dict()) + "\n" for log in logs).encode("utf-8"))
+    if req.save_predictions is not None:
+        req.save_predictions.parent.mkdir(parents=True, exist_ok=True)
+        write_predictions(req.save_predictions, frames, split=split, metadata={"model": cfg.model.name,
+                                                                                 "split": split, "codec": req.codec})
+    table = format_table(scores.result, title=f"{cfg.model.name} replayed on {split} ({req.codec}) -- {weights}")
+    table += (f"\nwire: {wire['mean_bytes_on_wire']:.0f} B/frame (evaluator {wire['mean_evaluator_bytes']:.0f}), "
+              f"delivered {wire['delivered_fraction']:.3f}, collaborators used {wire['collaborators_used_fraction']:.3f}")
+    return ReplayReport(result=result, wire=wire, table=table, result_path=out, log_path=log_path)
