@@ -260,8 +260,14 @@ def experiment_from_yaml(text: str, source: str, overrides: list[str] | None = N
 
 
 def resolved_yaml(cfg: ExperimentConfig) -> str:
-    """The config as YAML with defaults filled in and the dataset / run paths made absolute."""
+    """The config as YAML with defaults filled in and the dataset / run paths made absolute; a zoo model's
+    ``params`` are its complete settings (:func:`bm2cp.models.zoo.resolved_params`), so the stored run does not
+    depend on the presets it was built from."""
+    from bm2cp.models.zoo import is_registered, resolved_params
+
     data = config_to_dict(cfg)
+    if is_registered(cfg.model.name):
+        data["model"]["params"] = resolved_params(cfg.model.name, cfg.model.params)
     data["data"]["root"] = str(cfg.data.dataset_root.resolve())
     data["run"]["out_dir"] = str(Path(cfg.run.out_dir).resolve()) if cfg.run.out_dir else ""
     return yaml.safe_dump(data, sort_keys=False)

@@ -38,7 +38,7 @@ from bm2cp.models.fusion.attention import AttentionFusion
 from bm2cp.models.fusion.collab import ConcatFusion, MaxFusion
 from bm2cp.models.fusion.modal_fusion import BM2CPModalFusion
 from bm2cp.models.parts import AuxiliaryLoss, CollabFusion
-from bm2cp.models.zoo import anchor_head, bev_backbone, pillar_encoder, register
+from bm2cp.models.zoo import anchor_head, bev_backbone, pillar_encoder, plain, register
 
 
 def _collab(cfg: BM2CPConfig, channels: int) -> CollabFusion:
@@ -99,7 +99,16 @@ def build_bm2cp_from_config(cfg: BM2CPConfig) -> CollaborativeDetector:
     )
 
 
-@register("bm2cp")
+def bm2cp_params(params: dict[str, Any]) -> dict[str, Any]:
+    """Every BM2CP setting with ``params`` applied, as one flat mapping like ``params`` (detector keys but the
+    unused Where2comm ``comm`` section, plus the BM2CP sections)."""
+    cfg = bm2cp_config(params)
+    detector = plain(cfg.detector)
+    detector.pop("comm")
+    return {**detector, **plain(cfg.bm2cp)}
+
+
+@register("bm2cp", resolve=bm2cp_params)
 def build_bm2cp(params: dict[str, Any]) -> CollaborativeDetector:
     """BM2CP (biased modal fusion, cooperative depth from all agents, attention collaboration)."""
     return build_bm2cp_from_config(bm2cp_config(params))
@@ -111,7 +120,7 @@ def _variant(name: str, override: dict[str, Any], doc: str) -> None:
 
     builder.__name__ = builder.__qualname__ = f"build_{name}"
     builder.__doc__ = doc
-    register(name)(builder)
+    register(name, resolve=lambda params: bm2cp_params(merge_params(dict(params), override)))(builder)
 
 
 _variant("bm2cp_modal_equal", {"modal": {"strategy": "equal"}}, "Table 3a: equal (unguided) modal fusion.")

@@ -12,6 +12,7 @@ Methods here: ``no_fusion``, ``late``, ``early``, ``fcooper`` (alias ``max``), `
 
 from __future__ import annotations
 
+import dataclasses
 import importlib
 import math
 import pkgutil
@@ -42,19 +43,56 @@ from bm2cp.models.lidar.pillars import PillarEncoder
 from bm2cp.models.parts import BEVGridSpec, CollabFusion, Communication
 
 Builder = Callable[[dict[str, Any]], nn.Module]
+Resolver = Callable[[dict[str, Any]], dict[str, Any]]
 _BUILDERS: dict[str, Builder] = {}
+_RESOLVERS: dict[str, Resolver] = {}
 
 
-def register(name: str) -> Callable[[Builder], Builder]:
-    """Decorator adding a builder under ``name`` (a second builder of the same name is an error)."""
+def plain(value: Any) -> Any:
+    """A config dataclass (or anything inside one) as YAML-safe plain data: mappings, lists and scalars."""
+    if dataclasses.is_dataclass(value):
+        return {f.name: plain(getattr(value, f.name)) for f in dataclasses.fields(value)}
+    if isinstance(value, dict):
+        return {k: plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [plain(v) for v in value]
+    return value
+
+
+def detector_params(params: dict[str, Any]) -> dict[str, Any]:
+    """Every setting of a PointPillars-family detector with ``params`` applied (its :class:`DetectorConfig`)."""
+    return plain(detector_config(params))
+
+
+def register(name: str, *, resolve: Resolver = detector_params) -> Callable[[Builder], Builder]:
+    """Decorator adding a builder under ``name`` (a second builder of the same name is an error); ``resolve``
+    maps its ``params`` to the complete settings it builds from (:func:`resolved_params`)."""
 
     def deco(fn: Builder) -> Builder:
         if name in _BUILDERS and _BUILDERS[name] is not fn:
             raise ValueError(f"model {name!r} is registered twice")
         _BUILDERS[name] = fn
+        _RESOLVERS[name] = resolve
         return fn
 
     return deco
+
+
+def resolved_params(name: str, params: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Every setting of model ``name`` with ``params`` applied, as plain data. Building from it gives the same
+    model as building from ``params`` today, and keeps giving it when a preset YAML changes later: a run stores
+    these, not the few keys it was given."""
+    if name not in _BUILDERS:
+        _import_builder_modules()
+    if name not in _BUILDERS:
+        raise ConfigError(f"model.name: unknown model {name!r}; known: {sorted(_BUILDERS)}")
+    return _RESOLVERS[name](dict(params or {}))
+
+
+def is_registered(name: str) -> bool:
+    if name not in _BUILDERS:
+        _import_builder_modules()
+    return name in _BUILDERS
 
 
 def _import_builder_modules() -> None:

@@ -1,0 +1,51 @@
+"""A run stores its model's complete settings: a later preset change does not change what it rebuilds."""
+
+from __future__ import annotations
+
+import shutil
+
+import pytest
+import torch
+import yaml
+
+import bm2cp.models.bm2cp_config as bm2cp_config_module
+import bm2cp.models.config as config_module
+from bm2cp.engine.experiment import experiment_from_yaml, load_experiment, resolved_yaml
+from bm2cp.models.zoo import build_model, resolved_params
+from bm2cp.commands.train import resolve_config
+
+
+def _edit_presets(tmp_path, monkeypatch) -> None:
+    """Copy the model presets and change a setting of each, as a later release might."""
+    presets = tmp_path / "models"
+    shutil.copytree(config_module.CONFIG_DIR, presets)
+    for name in ("pointpillars_lite.yaml", "bm2cp_lite.yaml"):
+        data = yaml.safe_load((presets / name).read_text())
+        if "head" in data:
+            data["head"]["score_threshold"] = 0.45
+        if "preference" in data:
+            data["preference"]["lidar_threshold"] = 0.9
+        (presets / name).write_text(yaml.safe_dump(data))
+    monkeypatch.setattr(config_module, "CONFIG_DIR", presets)
+    monkeypatch.setattr(bm2cp_config_module, "CONFIG_DIR", presets)
+
+
+@pytest.mark.parametrize("method", ["attention", "bm2cp"])
+def test_stored_config_rebuilds_the_same_model_after_a_preset_change(method, tmp_path, monkeypatch) -> None:
+    cfg = load_experiment(resolve_config(f"lite-{method}"))
+    stored = resolved_yaml(cfg)
+    params = yaml.safe_load(stored)["model"]["params"]
+    assert params == resolved_params(method, cfg.model.params) and len(params) > 5  # every section, not {scale}
+    before = resolved_params(method, params)
+    torch.manual_seed(0)
+    weights = build_model(method, params).state_dict()
+
+    _edit_presets(tmp_path, monkeypatch)
+    assert resolved_params(method, cfg.model.params) != before  # the preset change is real
+    rebuilt = experiment_from_yaml(stored, "stored config")
+    assert resolved_params(method, rebuilt.model.params) == before
+    torch.manual_seed(0)
+    again = build_model(method, rebuilt.model.params).state_dict()
+    assert list(again) == list(weights) and all(torch.equal(again[k], weights[k]) for k in weights)
+    head = build_model(method, rebuilt.model.params).head
+    assert head.score_threshold == before["head"]["score_threshold"] != 0.45
