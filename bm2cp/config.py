@@ -11,6 +11,7 @@ from __future__ import annotations
 import copy
 import dataclasses
 import math
+import re
 import reprlib
 import types
 import typing
@@ -34,6 +35,9 @@ MAX_TEXT = 1 << 20  # characters of a config file or of one KEY=VALUE override
 _YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml: fast, and refuses deep nesting itself
 _REPR = reprlib.Repr()  # bounded: at most a few items per level and 3 levels (keyword arguments need 3.12)
 _REPR.maxlevel, _REPR.maxlist, _REPR.maxdict, _REPR.maxstring, _REPR.maxother = 3, 6, 6, 60, 60
+
+
+_EXPONENT_FLOAT = re.compile(r"[-+]?[0-9][0-9_]*(?:\.[0-9_]*)?[eE][-+]?[0-9]+")
 
 
 def _is_path_field(name: str) -> bool:
@@ -93,6 +97,9 @@ def _coerce(value: Any, tp: Any, where: str) -> Any:
             return value
         raise ConfigError(f"{where}: expected an integer, got {short_repr(value)}")
     if tp is float:
+        if isinstance(value, str) and _EXPONENT_FLOAT.fullmatch(value.strip()):
+            # YAML 1.1 reads `1e-3` (no dot) as a string; every reader of numbers means the float
+            value = float(value)
         if isinstance(value, (int, float)) and not isinstance(value, bool):
             # No setting of the project means anything at NaN or infinity (ranges, rates, noise, sizes), and
             # a NaN slips through every `<` / `>` range check; `null` is how an optional limit is switched off.

@@ -1,7 +1,9 @@
 """Recompute the AP table of a predictions file (written by `bm2cp eval`, see bm2cp.eval.predictions) alone.
 
 AP uses rotated BEV IoU, per-frame greedy matching in score order and VOC all-point interpolation; detections
-are ranked globally by score unless --per-frame-order asks for the older code's order. Example:
+are ranked globally by score unless --per-frame-order asks for the older code's order. The file is checked
+before scoring (sizes from its zip directory and array headers first, then counts, ids and values; see
+bm2cp.eval.predictions), and --out before the file is read. Example:
 
     bm2cp score runs/eval/predictions.npz --iou 0.3 0.5 0.7 --out runs/eval/score.yaml
 """
@@ -14,6 +16,7 @@ from pathlib import Path
 from bm2cp.eval.evaluator import DEFAULT_IOU_THRESHOLDS, evaluate_frames
 from bm2cp.eval.predictions import load_predictions
 from bm2cp.eval.report import check_result_path, format_table, write_result
+from bm2cp.output_paths import check_output_file
 
 NAME = "score"
 HELP = "recompute AP at BEV IoU thresholds from a predictions file"
@@ -41,8 +44,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.out is not None:
-        check_result_path(args.out)  # fail before reading a large file
+    if args.out is not None:  # fail before reading a large file, not after scoring it
+        check_result_path(args.out)
+        check_output_file(args.out, "--out")
     predictions = load_predictions(args.file)
     thresholds = tuple(dict.fromkeys(args.iou))  # drop repeats, keep order
     result = evaluate_frames(predictions.frames, iou_thresholds=thresholds, global_sort=not args.per_frame_order)

@@ -78,7 +78,7 @@ def test_bad_files_raise_data_format_error(tmp_path):
     _write_npz(tmp_path / "nokey.npz", **{k: v for k, v in arrays.items() if k != "gt_boxes"})
     cases["nokey.npz"] = "missing keys gt_boxes"
     _write_npz(tmp_path / "pickled.npz", **{**arrays, "frame_ids": np.array([{"a": 1}] * 6, dtype=object)})
-    cases["pickled.npz"] = "corrupt"
+    cases["pickled.npz"] = "never unpickles"
     _write_npz(tmp_path / "shape.npz", **{**arrays, "pred_boxes": arrays["pred_boxes"][:, :6]})
     cases["shape.npz"] = "pred_boxes has shape"
     counts = arrays["gt_counts"].copy()

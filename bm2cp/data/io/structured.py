@@ -16,7 +16,15 @@ from bm2cp.data.io.files import atomic_write_bytes, read_bytes
 from bm2cp.errors import DataFormatError
 
 _YAML_BASE = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-_YAML_DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+_YAML_DUMPER_BASE = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+
+
+class _DatasetYamlDumper(_YAML_DUMPER_BASE):  # type: ignore[misc, valid-type]
+    """Safe dumper that quotes every string :class:`_DatasetYamlLoader` would read as a float (``"1e5"``), so
+    what is written reads back as it was."""
+
+
+_YAML_DUMPER = _DatasetYamlDumper
 #: Most nodes a YAML document may hold once its aliases are expanded. An OPV2V frame YAML holds a few thousand
 #: (a few hundred vehicles of ~25 nodes); a 10 KB "billion laughs" alias bomb expands to billions, which numpy,
 #: str() or any walk of the value would pay for in time and memory.
@@ -59,15 +67,15 @@ def _construct_python(loader: yaml.SafeLoader, suffix: str, node: yaml.Node) -> 
 
 
 _DatasetYamlLoader.add_multi_constructor("tag:yaml.org,2002:python/", _construct_python)
-_DatasetYamlLoader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+_FLOAT_PATTERN = re.compile(r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
                    |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
                    |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
                    |[-+]?[0-9][0-9_]*(?::[0-5]?[0-9])+\.[0-9_]*
                    |[-+]?\.(?:inf|Inf|INF)
-                   |\.(?:nan|NaN|NAN))$""", re.X),
-    list("-+0123456789."))
+                   |\.(?:nan|NaN|NAN))$""", re.X)
+
+for _cls in (_DatasetYamlLoader, _DatasetYamlDumper):
+    _cls.add_implicit_resolver("tag:yaml.org,2002:float", _FLOAT_PATTERN, list("-+0123456789."))
 
 
 def short_repr(value: Any) -> str:
@@ -157,6 +165,9 @@ def read_yaml(path: str | Path) -> dict:
         raise DataFormatError(path, yaml_problem(exc)) from None
     except (ValueError, TypeError, OverflowError) as exc:
         raise DataFormatError(path, f"bad YAML value: {_one_line(str(exc))}") from None
+    except (AttributeError, KeyError) as exc:  # PyYAML's constructors on explicit tags whose value does not fit
+        # them (`!!timestamp x`, `!!bool maybe`)
+        raise DataFormatError(path, f"bad YAML value ({type(exc).__name__}: {_one_line(str(exc))})") from None
     finally:
         loader.dispose()
     if not isinstance(data, dict):

@@ -1,0 +1,23 @@
+"""Every fuzz target, by name: what tests/fuzz samples and benchmarks/bench_fuzz.py runs at length."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from fuzz_checkpoints import overrides_target, state_target, weights_target
+from fuzz_core import Target
+from fuzz_files import json_target, pcd_target, yaml_target
+from fuzz_npz import predictions_target
+
+BUILDERS = {"pcd": pcd_target, "yaml": yaml_target, "json": json_target, "predictions-npz": predictions_target,
+            "checkpoint-weights": weights_target, "checkpoint-state": state_target, "key=value": overrides_target}
+
+
+def build_targets(work: Path, names: list[str] | None = None) -> dict[str, Target]:
+    """The targets ``names`` (default all), their scratch files under ``work`` (one folder each)."""
+    targets = {}
+    for name in names or list(BUILDERS):
+        folder = work / name.replace("=", "-")
+        folder.mkdir(parents=True, exist_ok=True)
+        targets[name] = BUILDERS[name](folder)
+    return targets
