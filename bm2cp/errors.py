@@ -21,7 +21,13 @@ class DataFormatError(BM2CPError):
         problem: what is wrong with it, in words.
     """
 
-    def __init__(self, path: str | Path, problem: str) -> None:
+    def __init__(self, path: str | Path, problem: str | None = None) -> None:
+        if problem is None:
+            # One message: how a DataLoader worker's error is re-raised in the main process, as the worker's
+            # text "Caught ... Original Traceback ... bm2cp.errors.DataFormatError: PATH: PROBLEM".
+            text = str(path).strip().splitlines()[-1] if str(path).strip() else ""
+            text = text.split(f"{type(self).__module__}.{type(self).__qualname__}: ", 1)[-1]
+            path, _, problem = text.partition(": ")
         self.path = Path(path)
         self.problem = problem
         super().__init__(f"{self.path}: {problem}")

@@ -115,6 +115,14 @@ def boxes_to_vehicles(boxes: np.ndarray, ids: np.ndarray, classes: list[str], li
     return out
 
 
+def _entries(folder: Path) -> list[Path]:
+    """The entries of a dataset folder; an unreadable one is a :class:`DataFormatError` naming it."""
+    try:
+        return list(folder.iterdir())
+    except OSError as exc:
+        raise DataFormatError(folder, f"cannot list the folder ({exc.strerror or exc})") from None
+
+
 class OPV2VReader:
     """Reads an OPV2V / V2XSet folder into typed frames (see the module docstring for every convention).
 
@@ -137,11 +145,11 @@ class OPV2VReader:
         return [s for s in SPLITS if (self.root / s).is_dir()]
 
     def scenarios(self, split: str) -> list[str]:
-        return sorted(p.name for p in (self.root / split).iterdir() if p.is_dir())
+        return sorted(p.name for p in _entries(self.root / split) if p.is_dir())
 
     def agent_ids(self, split: str, scenario: str) -> list[int]:
         folder = self.root / split / scenario
-        return [int(n) for n in sort_agent_folders([p.name for p in folder.iterdir() if p.is_dir()])]
+        return [int(n) for n in sort_agent_folders([p.name for p in _entries(folder) if p.is_dir()])]
 
     def agent_timestamps(self, split: str, scenario: str, agent_id: int) -> list[int]:
         return self._agent_listing(split, scenario, agent_id)[0]
@@ -150,7 +158,7 @@ class OPV2VReader:
         """(timestamps with a frame YAML, ascending; timestamp -> names of its sensor files) of one agent."""
         stamps: set[int] = set()
         sensors: dict[int, list[str]] = {}
-        for p in (self.root / split / scenario / str(agent_id)).iterdir():
+        for p in _entries(self.root / split / scenario / str(agent_id)):
             if m := _FRAME_YAML.match(p.name):
                 stamps.add(int(m.group(1)))
             elif m := _SENSOR_FILE.match(p.name):

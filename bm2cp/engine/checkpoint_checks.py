@@ -40,14 +40,16 @@ def describe_mismatch(expected: dict[str, torch.Tensor], found: dict[str, torch.
 
     def listing(keys: list[str]) -> str:
         more = f", ... ({len(keys) - limit} more)" if len(keys) > limit else ""
-        return ", ".join(keys[:limit]) + more
+        return ", ".join(short_text(k, 80) for k in keys[:limit]) + more
 
     def grouped(keys: list[str]) -> str:
         # Which parts differ says more than the first few keys (e.g. "camera_encoder.* (72)").
         counts: dict[str, int] = {}
         for k in keys:
             counts[k.split(".", 1)[0]] = counts.get(k.split(".", 1)[0], 0) + 1
-        parts_ = ", ".join(f"{name}.* ({n})" for name, n in sorted(counts.items()))
+        ordered = sorted(counts.items())
+        parts_ = ", ".join(f"{short_text(name, 40)}.* ({n})" for name, n in ordered[:limit])
+        parts_ += f", ... ({len(ordered) - limit} more parts)" if len(ordered) > limit else ""
         return f"in {parts_}: {listing(keys)}"
 
     parts = []
@@ -58,7 +60,7 @@ def describe_mismatch(expected: dict[str, torch.Tensor], found: dict[str, torch.
     if shapes:
         shown = [f"{k} {tuple(found[k].shape)} vs model {tuple(expected[k].shape)}" for k in shapes]
         parts.append(f"{len(shapes)} shape mismatch(es): {listing(shown)}")
-    return "; ".join(parts)
+    return short_text("; ".join(parts), 600)  # one readable line whatever the keys are
 
 
 def metadata_counter(path: Path, meta: dict[str, str], key: str) -> int | None:

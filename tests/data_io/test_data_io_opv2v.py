@@ -339,3 +339,18 @@ def test_folder_and_file_names_beyond_int64_are_not_ids(tmp_path):
     folder = _opencda_folder(tmp_path)
     (folder / ("1" * 19 + ".yaml")).write_text(OPENCDA_YAML)
     assert OPV2VReader(tmp_path).agent_timestamps("train", SCEN, 641) == [69]
+
+
+def test_an_unreadable_folder_is_one_error_naming_it(tmp_path, monkeypatch):
+    (tmp_path / "test" / "scene_a" / "641").mkdir(parents=True)
+    reader = OPV2VReader(tmp_path)
+    real = type(tmp_path).iterdir
+
+    def iterdir(self):
+        if self.name == "641":
+            raise PermissionError(13, "Permission denied")
+        return real(self)
+
+    monkeypatch.setattr(type(tmp_path), "iterdir", iterdir)
+    with pytest.raises(DataFormatError, match=r"641: cannot list the folder \(Permission denied\)"):
+        reader.agent_timestamps("test", "scene_a", 641)

@@ -169,3 +169,23 @@ def test_default_result_path_of_runs_and_checkpoint_folders(tmp_path, monkeypatc
     run = Path("/r/run")
     assert default_result_path(run / "checkpoints/step-1/model.safetensors", run, "test") == run / "eval/test.yaml"
     assert default_result_path(Path("/x/step-7/model.safetensors"), None, "test") == tmp_path / "eval/step-7/test.yaml"
+
+
+def test_a_data_error_in_a_loader_worker_stays_one_line():
+    """A DataLoader worker re-raises errors in the main process from their text alone: a DataFormatError comes
+    back as one, with its file and problem, not as the worker's traceback."""
+    from torch.utils.data import DataLoader, Dataset
+
+    from bm2cp.errors import DataFormatError
+
+    class Broken(Dataset):
+        def __len__(self) -> int:
+            return 2
+
+        def __getitem__(self, i):
+            raise DataFormatError("/data/s1/641/000068.pcd", "binary body holds 12 bytes more than POINTS says")
+
+    with pytest.raises(DataFormatError) as err:
+        next(iter(DataLoader(Broken(), num_workers=1)))
+    assert str(err.value) == "/data/s1/641/000068.pcd: binary body holds 12 bytes more than POINTS says"
+    assert str(err.value.path) == "/data/s1/641/000068.pcd"
