@@ -269,11 +269,35 @@ def config_from_dict(cls: type[T], data: dict, source: str = "<dict>", overrides
         raise ConfigError(f"{source}: {short_text(str(exc).lstrip(': '), 600)}") from None
 
 
-def load_config(cls: type[T], path: str | Path, overrides: list[str] | None = None) -> T:
-    """Read YAML ``path`` into dataclass ``cls``; relative ``*_path`` / ``*_dir`` values resolve from its folder."""
+MAX_BASES = 4  # a leaf, its base, the base's base, ...: the packaged experiments use one level
+
+
+def read_config_file(path: str | Path, *, depth: int = 0) -> dict:
+    """A config file's mapping with its ``base:`` file(s) merged under it (mappings merge key by key, other
+    values replace), relative ``*_path`` / ``*_dir`` / ``root`` values resolved from each file's own folder."""
     p = Path(path)
     data = _resolve_paths(read_yaml_mapping(p), p.resolve().parent)
-    return config_from_dict(cls, data, str(p), overrides)
+    if "base" not in data:
+        return data
+    base = data.pop("base")
+    if not isinstance(base, str) or not base:
+        raise ConfigError(f"{p}: base: expected the path of a base config file, got {short_repr(base)}")
+    if depth >= MAX_BASES:
+        raise ConfigError(f"{p}: base: more than {MAX_BASES} levels of base files (a cycle?)")
+    return _merge(read_config_file(p.resolve().parent / base, depth=depth + 1), data)
+
+
+def _merge(base: dict, over: dict) -> dict:
+    out = dict(base)
+    for k, v in over.items():
+        out[k] = _merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out
+
+
+def load_config(cls: type[T], path: str | Path, overrides: list[str] | None = None) -> T:
+    """Read YAML ``path`` (and its ``base:`` files, :func:`read_config_file`) into dataclass ``cls``."""
+    p = Path(path)
+    return config_from_dict(cls, read_config_file(p), str(p), overrides)
 
 
 def config_to_dict(cfg: Any) -> Any:

@@ -44,7 +44,7 @@ from bm2cp.errors import ConfigError
 from bm2cp.geometry.boxes import boxes_in_range, transform_boxes
 from bm2cp.geometry.poses import relative_transform
 
-#: The ``lite`` evaluation range ``[x_min, y_min, z_min, x_max, y_max, z_max]`` (interfaces.md, BEV grid).
+#: The ``lite`` evaluation range ``[x_min, y_min, z_min, x_max, y_max, z_max]`` (the lite BEV grid of ``configs/models/pointpillars_lite.yaml``).
 LITE_PC_RANGE = (-51.2, -25.6, -3.0, 51.2, 25.6, 1.0)
 
 _U32 = 0xFFFFFFFF

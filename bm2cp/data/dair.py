@@ -1,7 +1,7 @@
 """DAIR-V2X-C (cooperative vehicle-infrastructure) reader and the layout shared with the writer
 (:mod:`bm2cp.data.dair_writer`).
 
-Layout (REFERENCES.md section 2), every path relative to the dataset root::
+Layout (the DAIR-V2X-C cooperative release, Yu et al. CVPR 2022), every path relative to the dataset root::
 
     cooperative/data_info.json            records: vehicle_/infrastructure_ image_path and pointcloud_path,
                                           cooperative_label_path, system_error_offset {delta_x, delta_y}

@@ -4,9 +4,9 @@ Pixel convention: integer pixel indices name pixel *centres* (OpenCV), the image
 The resampler (Pillow) is centre-aligned, so resizing ``W -> W'`` maps ``u + 0.5 -> s (u + 0.5)`` with
 ``s = W' / W``, and cropping at ``(top, left)`` subtracts the offset. The intrinsic becomes ``K' = A @ K`` with
 ``A = [[sx, 0, (sx - 1) / 2 - left], [0, sy, (sy - 1) / 2 - top], [0, 0, 1]]``: a 3D point projects to the same
-place of the scene before and after (the field's ``K * s`` drops the half-pixel term; REFERENCES.md section 5:
-forgetting ``K'`` altogether is the authors' bug). Depth maps are resized with nearest neighbour so that no depth
-is blended across an object edge.
+place of the scene before and after (the field's ``K * s``, as in the LSS and BM2CP image pipelines, drops the
+half-pixel term; forgetting ``K'`` altogether is a bug of some releases). Depth maps are resized with nearest
+neighbour so that no depth is blended across an object edge.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """OPV2V (and V2XSet, same layout) reader and writer.
 
-Layout (REFERENCES.md section 1)::
+Layout (the OPV2V release, Xu et al. ICRA 2022, as OpenCOOD reads it)::
 
     <root>/<split>/<scenario>/data_protocol.yaml
     <root>/<split>/<scenario>/<cav_id>/<t:06d>.yaml | .pcd | _camera{0..3}.png [| _camera{i}_depth.png]

@@ -14,6 +14,7 @@ import torch
 from torch.utils.data import Dataset
 
 from bm2cp.engine.experiment import ExperimentConfig
+from bm2cp.errors import ConfigError
 
 
 @dataclass
@@ -58,10 +59,27 @@ class FrameSubset(Dataset):
 
 
 def build_model(cfg: ExperimentConfig) -> torch.nn.Module:
-    """The zoo model of ``cfg.model`` (unknown names and bad parameters raise ConfigError from the zoo)."""
+    """The zoo model of ``cfg.model`` (unknown names and bad parameters raise ConfigError from the zoo),
+    checked to detect over the range the data keeps labels in (:func:`check_ranges_agree`)."""
     from bm2cp.models.zoo import build_model as zoo_build
 
-    return zoo_build(cfg.model.name, cfg.model.params)
+    model = zoo_build(cfg.model.name, cfg.model.params)
+    check_ranges_agree(cfg, model)
+    return model
+
+
+def check_ranges_agree(cfg: ExperimentConfig, model: torch.nn.Module) -> None:
+    """ConfigError unless ``data.cooperative.pc_range`` (where labels are kept and evaluated) is the model's
+    detection grid range (``model.params.grid.pc_range``): objects outside the grid cannot be detected and
+    objects inside but unlabelled are trained as background."""
+    head = getattr(model, "head", None)
+    grid = getattr(head, "grid", None)
+    if grid is None:  # not a grid detector (test doubles)
+        return
+    data_range = tuple(float(v) for v in cfg.data.cooperative.pc_range)
+    if data_range != tuple(grid.pc_range):
+        raise ConfigError(f"data.cooperative.pc_range {list(data_range)} is not the model's grid range "
+                          f"{list(grid.pc_range)} (model.params.grid.pc_range): set both to the same range")
 
 
 def model_modalities(model: torch.nn.Module) -> str:

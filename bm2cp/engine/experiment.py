@@ -94,7 +94,7 @@ class ModelSection:
 
 @dataclass(kw_only=True)
 class OptimConfig:
-    """Adam with a multi-step (REFERENCES.md section 4) or warm-up + cosine schedule (``bm2cp.engine.schedule``).
+    """Adam with a multi-step (Lang et al., CVPR 2019, with OpenCOOD's OPV2V settings) or warm-up + cosine schedule (``bm2cp.engine.schedule``).
 
     Attributes:
         lr: initial (multistep) or peak (cosine) learning rate; weight_decay: Adam's L2 term
@@ -153,7 +153,7 @@ def _check_range(key: str, value: float, *, low: float, high: float, low_open: b
 
 @dataclass(kw_only=True)
 class EvalConfig:
-    """AP settings: IoU thresholds and global (default) or per-frame score sorting (REFERENCES.md section 3)."""
+    """AP settings: IoU thresholds and global (default) or per-frame score sorting (OpenCOOD's eval_utils ranks globally)."""
 
     iou_thresholds: tuple[float, ...] = (0.3, 0.5, 0.7)
     global_sort: bool = True

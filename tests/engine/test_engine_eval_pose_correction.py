@@ -4,6 +4,7 @@ tag and keys, pose errors vs clean poses, pose messages in the communication tot
 from __future__ import annotations
 
 import functools
+import dataclasses
 import math
 
 import numpy as np
@@ -64,6 +65,7 @@ def run_dir(tmp_path_factory):
     run = tmp_path_factory.mktemp("robust") / "run"
     cfg = tiny_config()
     cfg.model.name, cfg.model.params = "where2comm", TINY
+    cfg.data.cooperative = dataclasses.replace(cfg.data.cooperative, pc_range=tuple(TINY["grid"]["pc_range"]))
     torch.manual_seed(0)
     model = build_model("where2comm", TINY)
     CheckpointManager(directory=run / "checkpoints").save(

@@ -49,3 +49,15 @@ def test_stored_config_rebuilds_the_same_model_after_a_preset_change(method, tmp
     assert list(again) == list(weights) and all(torch.equal(again[k], weights[k]) for k in weights)
     head = build_model(method, rebuilt.model.params).head
     assert head.score_threshold == before["head"]["score_threshold"] != 0.45
+
+
+def test_data_range_must_be_the_model_grid() -> None:
+    from bm2cp.engine.builders import build_model as build_from_config
+    from bm2cp.errors import ConfigError
+
+    cfg = load_experiment(resolve_config("lite-attention"), ["data.cooperative.pc_range=[-40,-25.6,-3,40,25.6,1]"])
+    with pytest.raises(ConfigError, match=r"data.cooperative.pc_range .* is not the model's grid range"):
+        build_from_config(cfg)
+    cfg = load_experiment(resolve_config("lite-attention"), ["data.cooperative.pc_range=[-40,-25.6,-3,40,25.6,1]",
+                                                             "model.params.grid.pc_range=[-40,-25.6,-3,40,25.6,1]"])
+    assert tuple(build_from_config(cfg).head.grid.pc_range) == (-40, -25.6, -3, 40, 25.6, 1)

@@ -20,7 +20,7 @@ import numpy as np
 import torch
 import yaml
 
-from bm2cp.config import config_from_dict, config_to_dict
+from bm2cp.config import config_from_dict, config_to_dict, read_config_file
 from bm2cp.engine.checkpoint import CheckpointManager, TrainState, load_model_weights, read_training_state
 from bm2cp.engine.checkpoint_checks import check_optimizer_state
 from bm2cp.engine.experiment import ExperimentConfig, experiment_from_yaml
@@ -251,7 +251,7 @@ def _check_config(cfg: Any) -> None:
 
 
 def overrides_target(work: Path) -> Target:
-    base = yaml.safe_load(_BASE_CONFIG.read_text())
+    base = read_config_file(_BASE_CONFIG)  # the experiment with its base file merged in
 
     def parse(data: bytes) -> ExperimentConfig:
         overrides = data.decode("utf-8", "surrogateescape").split("\x00")  # as sys.argv decodes bytes

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import importlib.util
 import math
-import sys
 from pathlib import Path
 
 import pytest
@@ -19,8 +18,7 @@ from bm2cp.models.fusion.warp import warp_bev, warp_cells
 from bm2cp.models.parts import BEVGridSpec
 from bm2cp.models.zoo import build_model
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "bm2cp"))
-from bm2cp_testkit import make_batch, pose  # noqa: E402
+from bm2cp_testkit import make_batch, pose
 
 _SPEC = importlib.util.spec_from_file_location(
     "reference_impl", Path(__file__).resolve().parents[2] / "benchmarks" / "reference_impl.py")

@@ -4,7 +4,6 @@ the reference implementations in ``benchmarks/reference_impl.py``: same voxels, 
 from __future__ import annotations
 
 import importlib.util
-import sys
 from pathlib import Path
 
 import pytest
@@ -14,8 +13,7 @@ from bm2cp.data.voxelize import voxelize
 from bm2cp.models.parts import BEVGridSpec
 from bm2cp.models.zoo import build_model
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "bm2cp"))
-from bm2cp_testkit import make_batch, random_points  # noqa: E402
+from bm2cp_testkit import make_batch, random_points
 
 _SPEC = importlib.util.spec_from_file_location(
     "reference_impl", Path(__file__).resolve().parents[2] / "benchmarks" / "reference_impl.py")

@@ -1,44 +1,9 @@
 # Dense BEV features, [ego, max of collaborators] concatenated and mixed by a 1x1 conv.
-# Paper scale (REFERENCES.md sections 4-5) on OPV2V (CARLA + OpenCDA, up to 5 CAVs).
+# Paper scale (BM2CP Sec. 4.1 and OpenCOOD's PointPillars setting) on OPV2V (CARLA + OpenCDA, up to 5 CAVs).
 # data.root defaults to data/OPV2V under the working
 # directory; elsewhere: `bm2cp train full-concat-opv2v data.root=/path/to/OPV2V`. Multi-GPU:
 # `torchrun --nproc_per_node=N -m bm2cp.cli train full-concat-opv2v` (optim.batch_size is per GPU).
+base: base/full-opv2v.yaml
 name: full-concat-opv2v
-data:
-  name: OPV2V
-  train_split: train
-  val_split: validate
-  test_split: test
-  cooperative:
-    comm_range: 70.0
-    max_agents: 5
-    pc_range: [-140.8, -38.4, -3.0, 140.8, 38.4, 1.0]
-    random_ego_in_training: true
-  augment:
-    flip_prob: 0.5
-    rotation_deg: 45.0
-    scale_range: [0.95, 1.05]
-  image_size: [384, 512]   # H, W (800x600 cameras resized to 512x384, intrinsics rescaled)
-  num_workers: 8
 model:
   name: concat
-  params:
-    scale: full
-optim:
-  lr: 0.002
-  weight_decay: 0.0001
-  milestones: [15, 25]
-  gamma: 0.1
-  epochs: 30
-  batch_size: 2
-  grad_clip: 10.0
-eval:
-  iou_thresholds: [0.3, 0.5, 0.7]
-  global_sort: true
-run:
-  seed: 0
-  device: auto
-  log_interval: 50
-  val_interval: 1
-  ckpt_interval: 2000
-  best_metric: ap@0.7

@@ -1,5 +1,5 @@
 # BM2CP at the paper's scale: overlays pointpillars_full.yaml (OPV2V range, 0.4 m pillars, 64 channels, ResNet
-# [3, 4, 5] backbone, head at stride 2). Camera (REFERENCES.md section 5): stride-8 encoder trained from scratch,
+# [3, 4, 5] backbone, head at stride 2). Camera (BM2CP Sec. 3.2 and its release's LSS settings): stride-8 encoder trained from scratch,
 # 48 LID bins over [2, 50] m (DAIR: num_bins 98, d_max 100); one camera Z cell over the grid's z range (the
 # release's -10..10 m reaches past the detected volume) and no depth loss (CameraSettings).
 scale: full

@@ -1,4 +1,4 @@
-# PointPillars at the field's scale (REFERENCES.md section 4), OPV2V range; DAIR-V2X: override grid.pc_range
+# PointPillars at the field's scale (Lang et al., CVPR 2019, with OpenCOOD's OPV2V settings), OPV2V range; DAIR-V2X: override grid.pc_range
 # to [-100.8, -40, -3, 100.8, 40, 1] and head.anchor_size to [4.5, 2.0, 1.56].
 scale: full
 bn_momentum: 0.01

@@ -1,4 +1,4 @@
-# CPU scale (interfaces.md "lite" grid): 0.8 m pillars, 128 x 64. The backbone keeps output stride 1 so the
+# CPU scale (this package's lite grid): 0.8 m pillars, 128 x 64. The backbone keeps output stride 1 so the
 # head and the collaborative fusion work on 0.8 m cells, like the full scale's stride-2 output of 0.4 m pillars.
 scale: lite
 bn_momentum: 0.1

@@ -25,7 +25,7 @@ LiDAR token scores as much as all ``T`` tokens at zero bias together (``l ~ log 
 
 Learning signal: the detection loss alone, through the soft weight. The paper supervises nothing else, and
 supervising ``A`` with GT objects would be our addition; the positional bias is what lets the task loss teach
-the filter (without it a seeded synthetic task, tests/bm2cp/test_bm2cp_modal.py, keeps near and far noise alike).
+the filter (without it a seeded synthetic task, tests/models/test_bm2cp_modal.py, keeps near and far noise alike).
 
 An agent without LiDAR tokens (no LiDAR, or nothing in range) keeps its camera voxels unchanged: the identity
 mapping of the paper's missing-sensor workflow. Camera-only agents are padded to the batch's most cells, so the

@@ -1,7 +1,7 @@
 import itertools
 
 import pytest
-from coopdata_fakes import agent, frame
+from data_fakes import agent, frame
 
 from bm2cp.data.cooperative import CooperativeConfig, CooperativeSampleBuilder
 from bm2cp.data.sensors import SensorSetting

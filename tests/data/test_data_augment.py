@@ -1,6 +1,6 @@
 import numpy as np
 import pytest
-from coopdata_fakes import agent, frame, world_boxes
+from data_fakes import agent, frame, world_boxes
 
 from bm2cp.data.augment import (AugmentConfig, Augmenter, apply_augmentation, sample_augmentation,
                                 similarity_matrix, transform_boxes_similarity)

@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 import pytest
-from coopdata_fakes import FakeReader, agent, frame, moving_scenario
+from data_fakes import FakeReader, agent, frame, moving_scenario
 
 from bm2cp.data.augment import AugmentConfig, covering_range, similarity_matrix, transform_boxes_similarity
 from bm2cp.data.cooperative import LITE_PC_RANGE, CooperativeConfig, CooperativeSampleBuilder

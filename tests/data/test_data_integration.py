@@ -2,7 +2,7 @@
 
 import numpy as np
 import torch
-from coopdata_fakes import moving_scenario
+from data_fakes import moving_scenario
 from torch.utils.data import DataLoader
 
 from bm2cp.data.collate import Collator

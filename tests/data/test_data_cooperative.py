@@ -2,7 +2,7 @@ import dataclasses
 
 import numpy as np
 import pytest
-from coopdata_fakes import agent, frame, world_boxes
+from data_fakes import agent, frame, world_boxes
 
 from bm2cp.config import config_from_dict
 from bm2cp.data.cooperative import CooperativeConfig, CooperativeSampleBuilder, noisy_pose

@@ -3,7 +3,7 @@ import pickle
 import numpy as np
 import pytest
 import torch
-from coopdata_fakes import FakeReader, agent, frame, moving_scenario
+from data_fakes import FakeReader, agent, frame, moving_scenario
 from torch.utils.data import DataLoader
 
 from bm2cp.data.augment import AugmentConfig
