@@ -111,3 +111,23 @@ def test_overrides_leave_the_given_mapping_unchanged():
     base = {"optim": {"lr": 0.5}}
     assert config_from_dict(Outer, base, "c.yaml", ["optim.lr=0.25"]).optim.lr == 0.25
     assert base == {"optim": {"lr": 0.5}}
+
+
+def test_base_files_merge_under_the_leaf_and_cycles_are_refused(tmp_path):
+    from bm2cp.config import read_config_file
+
+    (tmp_path / "base").mkdir()
+    (tmp_path / "base" / "common.yaml").write_text("optim: {lr: 0.002, epochs: 12}\nrun: {seed: 1}\n")
+    (tmp_path / "leaf.yaml").write_text("base: base/common.yaml\noptim: {epochs: 6}\nname: leaf\n")
+    assert read_config_file(tmp_path / "leaf.yaml") == {"optim": {"lr": 0.002, "epochs": 6}, "run": {"seed": 1},
+                                                         "name": "leaf"}
+    (tmp_path / "a.yaml").write_text("base: b.yaml\n")
+    (tmp_path / "b.yaml").write_text("base: a.yaml\n")
+    with pytest.raises(ConfigError, match="levels of base files"):
+        read_config_file(tmp_path / "a.yaml")
+    (tmp_path / "c.yaml").write_text("base: [x]\n")
+    with pytest.raises(ConfigError, match="base: expected the path"):
+        read_config_file(tmp_path / "c.yaml")
+    (tmp_path / "d.yaml").write_text("base: missing.yaml\n")
+    with pytest.raises(ConfigError, match="missing.yaml: cannot read config"):
+        read_config_file(tmp_path / "d.yaml")
