@@ -11,7 +11,7 @@ otherwise: never next to a bare weights file, which may lie inside the installed
 
 from __future__ import annotations
 
-import dataclasses
+import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -68,32 +68,37 @@ class EvalReport:
     pictures: list[Path]
 
 
-def evaluation_config(req: EvalRequest, metadata: dict[str, str], source: str) -> ExperimentConfig:
-    """The stored config with the request's overrides and settings applied (validated by the dataclasses)."""
-    cfg = experiment_from_yaml(metadata.get("config", ""), f"{source} (stored config)", req.overrides)
-    coop = cfg.data.cooperative
-    changes: dict[str, Any] = {}
-    if req.noise_std is not None and not (math.isfinite(req.noise_std) and req.noise_std >= 0):
-        raise ConfigError(f"--noise-std {req.noise_std}: must be a finite number >= 0")
-    if req.noise_std is not None:  # the common protocol: the same std in metres (x, y) and degrees (yaw)
-        changes.update(noise_xy_std=float(req.noise_std), noise_yaw_std=float(req.noise_std))
+def flag_overrides(req: EvalRequest) -> list[str]:
+    """The evaluation flags that set config keys, as the ``KEY=VALUE`` overrides they stand for (one source of
+    truth: the config's own validation applies to them)."""
+    out = []
+    if req.noise_std is not None:
+        if not (math.isfinite(req.noise_std) and req.noise_std >= 0):
+            raise ConfigError(f"--noise-std {req.noise_std}: must be a finite number >= 0")
+        # the common protocol: the same std in metres (x, y) and degrees (yaw)
+        out += [f"data.cooperative.noise_xy_std={req.noise_std!r}", f"data.cooperative.noise_yaw_std={req.noise_std!r}"]
     if req.sensors is not None:
-        changes["sensors"] = req.sensors
+        out.append(f"data.cooperative.sensors={json.dumps(req.sensors)}")
     if req.max_agents is not None:
-        changes["max_agents"] = int(req.max_agents)
+        out.append(f"data.cooperative.max_agents={int(req.max_agents)}")
     if req.max_cameras is not None:
-        changes["max_cameras"] = int(req.max_cameras)
-    if changes:
-        cfg.data.cooperative = dataclasses.replace(coop, **changes)  # re-validates (ConfigError on bad input)
-    cfg.eval = dataclasses.replace(cfg.eval, global_sort=req.global_sort)
+        out.append(f"data.cooperative.max_cameras={int(req.max_cameras)}")
+    if req.batch_size is not None:
+        out.append(f"optim.batch_size={int(req.batch_size)}")
+    out.append(f"eval.global_sort={'true' if req.global_sort else 'false'}")
+    return out
+
+
+def evaluation_config(req: EvalRequest, metadata: dict[str, str], source: str) -> ExperimentConfig:
+    """The stored config with the request's overrides and flags (:func:`flag_overrides`) applied."""
+    cfg = experiment_from_yaml(metadata.get("config", ""), f"{source} (stored config)",
+                               list(req.overrides) + flag_overrides(req))
     local_rank = env_dist_info().local_rank
     if req.device is not None:
         check_device_available(req.device, where="--device", local_rank=local_rank)
         cfg.run.device = req.device
     check_device_available(cfg.run.device, where=f"{source}: stored run.device (choose one with --device)",
                            local_rank=local_rank)
-    if req.batch_size is not None:
-        cfg.optim.batch_size = req.batch_size
     return cfg
 
 

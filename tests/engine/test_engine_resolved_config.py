@@ -61,3 +61,23 @@ def test_data_range_must_be_the_model_grid() -> None:
     cfg = load_experiment(resolve_config("lite-attention"), ["data.cooperative.pc_range=[-40,-25.6,-3,40,25.6,1]",
                                                              "model.params.grid.pc_range=[-40,-25.6,-3,40,25.6,1]"])
     assert tuple(build_from_config(cfg).head.grid.pc_range) == (-40, -25.6, -3, 40, 25.6, 1)
+
+
+def test_eval_flags_are_aliases_of_config_overrides() -> None:
+    from pathlib import Path
+
+    from bm2cp.engine.evaluate import EvalRequest, flag_overrides
+    from bm2cp.engine.experiment import resolved_yaml
+
+    stored = {"config": resolved_yaml(load_experiment(resolve_config("lite-bm2cp")))}
+    from bm2cp.engine.evaluate import evaluation_config
+
+    by_flags = evaluation_config(EvalRequest(path=Path("x"), noise_std=0.4, sensors="ego=camera,nearby=lidar",
+                                             max_agents=3, max_cameras=2, batch_size=1, global_sort=False),
+                                 stored, "run")
+    by_keys = evaluation_config(EvalRequest(path=Path("x"), overrides=[
+        "data.cooperative.noise_xy_std=0.4", "data.cooperative.noise_yaw_std=0.4",
+        "data.cooperative.sensors=ego=camera,nearby=lidar", "data.cooperative.max_agents=3",
+        "data.cooperative.max_cameras=2", "optim.batch_size=1"], global_sort=False), stored, "run")
+    assert by_flags == by_keys and by_flags.data.cooperative.max_cameras == 2 and not by_flags.eval.global_sort
+    assert "data.cooperative.noise_xy_std=0.4" in flag_overrides(EvalRequest(path=Path("x"), noise_std=0.4))
