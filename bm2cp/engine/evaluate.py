@@ -25,7 +25,7 @@ from bm2cp.engine import builders
 from bm2cp.engine.checkpoint import MODEL_FILE, load_model_weights, read_model_metadata, resolve_checkpoint
 from bm2cp.engine.checkpoint_checks import metadata_counter
 from bm2cp.engine.distributed import init_distributed, env_dist_info, resolve_device, shutdown_distributed
-from bm2cp.engine.evaluation import Scores, score_frames, write_predictions
+from bm2cp.eval.scoring import Scores, score_frames, write_predictions
 from bm2cp.engine.experiment import ExperimentConfig, check_device_available, experiment_from_yaml
 from bm2cp.engine.fusion_switch import current_strategy, switch_fusion
 from bm2cp.engine.inference import gather_frames, run_inference
@@ -191,7 +191,7 @@ def evaluate_checkpoint(
 
     pictures: list[Path] = []
     if req.viz > 0:
-        from bm2cp.engine.bev_plot import plot_frame
+        from bm2cp.viz.bev_plot import plot_frame
 
         folder = out.parent / f"{out.stem}_viz"
         for f in frames[: req.viz]:

@@ -35,7 +35,7 @@ from bm2cp.engine.checkpoint import (MODEL_FILE, CheckpointManager, LoadedState,
 from bm2cp.engine.checkpoint_checks import check_optimizer_state
 from bm2cp.engine.distributed import (DistInfo, barrier, init_distributed, mean_over_ranks, resolve_device,
                                       env_dist_info, shutdown_distributed)
-from bm2cp.engine.evaluation import score_frames
+from bm2cp.eval.scoring import score_frames
 from bm2cp.engine.experiment import ExperimentConfig, check_device_available, resolved_yaml
 from bm2cp.engine.inference import gather_frames, run_inference
 from bm2cp.engine.rng import gather_rng, restore_rng, seed_everything

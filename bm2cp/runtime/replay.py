@@ -27,7 +27,7 @@ import numpy as np
 import torch
 
 from bm2cp.data.sample import Batch
-from bm2cp.engine.inference import FrameResult, frame_result
+from bm2cp.eval.frames import FrameResult, frame_result
 from bm2cp.models.comm.message import Message
 from bm2cp.models.select import select_agents
 from bm2cp.runtime.codec import Codec, WireHeader, grid_id

@@ -18,7 +18,7 @@ from bm2cp.engine import builders
 from bm2cp.engine.checkpoint import load_model_weights, read_model_metadata, resolve_checkpoint
 from bm2cp.engine.distributed import env_dist_info, resolve_device
 from bm2cp.engine.evaluate import EvalRequest, default_result_path, evaluation_config
-from bm2cp.engine.evaluation import score_frames, write_predictions
+from bm2cp.eval.scoring import score_frames, write_predictions
 from bm2cp.engine.fusion_switch import current_strategy
 from bm2cp.eval.report import format_table
 from bm2cp.errors import ConfigError

@@ -32,7 +32,7 @@ from bm2cp.config import config_from_dict
 from bm2cp.data.opv2v import OPV2VReader
 from bm2cp.engine.builders import Components, build_components
 from bm2cp.engine.evaluate import EvalRequest, evaluate_checkpoint
-from bm2cp.engine.evaluation import score_frames
+from bm2cp.eval.scoring import score_frames
 from bm2cp.engine.experiment import ExperimentConfig
 from bm2cp.engine.inference import run_inference
 from bm2cp.engine.trainer import TrainSummary, train

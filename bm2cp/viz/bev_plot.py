@@ -16,7 +16,7 @@ from typing import Sequence
 import numpy as np
 
 from bm2cp.data.sample import CooperativeSample
-from bm2cp.engine.inference import FrameResult
+from bm2cp.eval.frames import FrameResult
 from bm2cp.geometry.boxes import boxes_to_bev_corners
 from bm2cp.geometry.poses import transform_points
 

@@ -11,15 +11,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Sequence
+from typing import TYPE_CHECKING, Any, Sequence
 
 import numpy as np
 
-from bm2cp.engine.experiment import EvalConfig
-from bm2cp.engine.inference import FrameResult
+from bm2cp.eval.frames import FrameResult
 from bm2cp.eval.comm_volume import log2_volume
 from bm2cp.eval.evaluator import DetectionEvaluator, EvalResult
 from bm2cp.eval.predictions import FramePredictions, save_predictions
+
+if TYPE_CHECKING:  # the settings' type only: scoring needs its iou_thresholds and global_sort
+    from bm2cp.engine.experiment import EvalConfig
 
 
 @dataclass

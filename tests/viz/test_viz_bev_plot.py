@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
-from bm2cp.engine.bev_plot import plot_frame
-from bm2cp.engine.inference import FrameResult
+from bm2cp.viz.bev_plot import plot_frame
+from bm2cp.eval.frames import FrameResult
 
 PC_RANGE = (-20.0, -10.0, -3.0, 20.0, 10.0, 1.0)
 
