@@ -3,7 +3,7 @@
 Composition (a :class:`CollaborativeDetector` with a :class:`FeatureFusion` collaboration)::
 
     PointPillars (own frame) ─┐
-    LiftSplatEncoder ─────────┴─ BM2CPModalFusion ─ ResNet BEV backbone ─ PreferenceCommunication
+    LiftSplatEncoder ─────────┴─ BiasedModalFusion ─ ResNet BEV backbone ─ PreferenceCommunication
       (images + cooperative depth;       (biased / equal / none)              (preference map + confidence
        depth messages between agents)                                          mask, sparse BEV messages)
       ─ receive + warp into the ego frame ─ AttentionFusion / MaxFusion / ConcatFusion ─ AnchorHead
@@ -22,7 +22,7 @@ shortcuts for the ablations are registered too: ``bm2cp_modal_equal``, ``bm2cp_m
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Callable
 
 from bm2cp.errors import ConfigError
 from bm2cp.models.bm2cp_config import BM2CPConfig, bm2cp_config
@@ -36,18 +36,26 @@ from bm2cp.models.comm.preference import PreferenceCommunication
 from bm2cp.models.detector import CollaborativeDetector
 from bm2cp.models.fusion.attention import AttentionFusion
 from bm2cp.models.fusion.collab import ConcatFusion, MaxFusion
-from bm2cp.models.fusion.modal_fusion import BM2CPModalFusion
+from bm2cp.models.fusion.modal_fusion import (
+    BiasedModalFusion, CategorisedModalFusion, EqualModalFusion, SumModalFusion,
+)
 from bm2cp.models.parts import AuxiliaryLoss, CollabFusion
 from bm2cp.models.zoo import anchor_head, bev_backbone, pillar_encoder, plain, register
 
 
-def _collab(cfg: BM2CPConfig, channels: int) -> CollabFusion:
-    s = cfg.bm2cp.collab.strategy
-    if s == "attention":
-        return AttentionFusion(channels=channels, heads=cfg.detector.fusion.attention_heads)
-    if s == "max":
-        return MaxFusion(channels=channels)
-    return ConcatFusion(channels=channels, bn_momentum=cfg.detector.bn_momentum)
+# Table 3's rows, by the config names of their classes: the only place a name becomes a part.
+COLLAB_FUSIONS: dict[str, Callable[[BM2CPConfig, int], CollabFusion]] = {
+    "attention": lambda cfg, c: AttentionFusion(channels=c, heads=cfg.detector.fusion.attention_heads),
+    "max": lambda cfg, c: MaxFusion(channels=c),
+    "concat": lambda cfg, c: ConcatFusion(channels=c, bn_momentum=cfg.detector.bn_momentum),
+}
+MODAL_FUSIONS: dict[str, Callable[[BM2CPConfig, int], CategorisedModalFusion]] = {
+    "biased": lambda cfg, c: BiasedModalFusion(channels=c, num_heads=cfg.bm2cp.modal.num_heads,
+                                               token_grid=tuple(cfg.bm2cp.modal.token_grid),
+                                               filter_threshold=cfg.bm2cp.modal.filter_threshold),
+    "equal": lambda cfg, c: EqualModalFusion(channels=c),
+    "none": lambda cfg, c: SumModalFusion(channels=c),
+}
 
 
 def build_bm2cp_from_config(cfg: BM2CPConfig) -> CollaborativeDetector:
@@ -66,13 +74,10 @@ def build_bm2cp_from_config(cfg: BM2CPConfig) -> CollaborativeDetector:
                 z_range=None if cam_cfg.z_range is None else tuple(cam_cfg.z_range), depth_mode=cam_cfg.depth_mode,
                 share_depth_with=cam_cfg.share_depth_with,
             )
-        modal = BM2CPModalFusion(
-            channels=channels, strategy=ours.modal.strategy, num_heads=ours.modal.num_heads,
-            token_grid=tuple(ours.modal.token_grid), filter_threshold=ours.modal.filter_threshold,
-        )
+        modal = MODAL_FUSIONS[ours.modal.strategy](cfg, channels)
         backbone = bev_backbone(shared, in_channels=channels)
         head_channels = backbone.out_channels
-        fusion = _collab(cfg, head_channels)
+        fusion = COLLAB_FUSIONS[ours.collab.strategy](cfg, head_channels)
     except ValueError as exc:
         raise ConfigError(f"bm2cp: {exc}") from None
     p = ours.preference

@@ -8,7 +8,7 @@ from bm2cp.errors import ConfigError
 from bm2cp.models.bm2cp_config import bm2cp_config
 from bm2cp.models.fusion.modal_categories import preferred_category, voxel_categories
 from bm2cp.models.fusion.modal_filter import CameraVoxelFilter, fourier_features
-from bm2cp.models.fusion.modal_fusion import BM2CPModalFusion
+from bm2cp.models.fusion.modal_fusion import BiasedModalFusion, EqualModalFusion, SumModalFusion
 from bm2cp.models.parts import AgentFeatures, BEVGridSpec, CameraFeatures, CellModality
 
 GRID = BEVGridSpec(pc_range=(0.0, 0.0, -3.0, 4.0, 2.0, 1.0), voxel_size=(1.0, 1.0, 4.0))  # 2 x 4 cells
@@ -39,7 +39,7 @@ def test_voxel_categories_and_preferred_voxel_of_a_column():
 
 def test_biased_fusion_per_category_soft_in_training_hard_in_eval():
     torch.manual_seed(0)
-    fusion = BM2CPModalFusion(channels=4, strategy="biased", num_heads=2, token_grid=(1, 2))
+    fusion = BiasedModalFusion(channels=4, num_heads=2, token_grid=(1, 2))
     lidar, camera = _inputs()
     v_l, v_c = lidar.bev, camera.bev
     with torch.no_grad():
@@ -189,7 +189,7 @@ def test_camera_filter_learns_to_keep_cells_near_lidar_and_drop_far_noise():
     torch.manual_seed(0)
     g = torch.Generator().manual_seed(0)
     readout = torch.randn(_C, generator=g)
-    fusion = BM2CPModalFusion(channels=_C, strategy="biased", num_heads=2, token_grid=(4, 8))
+    fusion = BiasedModalFusion(channels=_C, num_heads=2, token_grid=(4, 8))
     head = torch.nn.Conv2d(_C, 1, 1)
     opt = torch.optim.Adam([*fusion.parameters(), *head.parameters()], lr=1e-2)
     for _ in range(250):
@@ -223,8 +223,7 @@ def test_fourier_features_give_a_shift_invariant_kernel():
 def test_residual_hybrid_reduces_to_the_lidar_path_without_camera_features():
     torch.manual_seed(0)
     lidar, camera = _inputs()
-    for strategy in ("biased", "equal"):
-        fusion = BM2CPModalFusion(channels=4, strategy=strategy, num_heads=2, token_grid=(1, 2))
+    for fusion in (BiasedModalFusion(channels=4, num_heads=2, token_grid=(1, 2)), EqualModalFusion(channels=4)):
         lidar_only = fusion(lidar, None).bev
         # Camera valid and covering every cell (e.g. frustum coverage) but with zero features.
         blank = CameraFeatures(bev=torch.zeros_like(camera.bev), grid=GRID, valid=torch.tensor([True]),
@@ -243,12 +242,12 @@ def test_residual_hybrid_reduces_to_the_lidar_path_without_camera_features():
 def test_equal_none_and_missing_sensors():
     torch.manual_seed(0)
     lidar, camera = _inputs()
-    equal = BM2CPModalFusion(channels=4, strategy="equal")(lidar, camera)
+    equal = EqualModalFusion(channels=4)(lidar, camera)
     assert torch.equal(equal.bev[0, :, 0, 2], camera.bev[0, :, 0, 2])  # camera-only unfiltered
     assert torch.equal(equal.bev[0, :, 0, 1], lidar.bev[0, :, 0, 1])
-    none = BM2CPModalFusion(channels=4, strategy="none")(lidar, camera)
+    none = SumModalFusion(channels=4)(lidar, camera)
     assert torch.allclose(none.bev, lidar.bev + camera.bev)
-    biased = BM2CPModalFusion(channels=4, strategy="biased", num_heads=2, token_grid=(1, 2))
+    biased = BiasedModalFusion(channels=4, num_heads=2, token_grid=(1, 2))
     # No camera: only LiDAR / normal cells, LiDAR features by identity.
     out = biased(*_inputs(valid_c=False))
     assert set(out.modality.unique().tolist()) <= {L, N_} and torch.equal(out.bev, lidar.bev)
@@ -281,7 +280,7 @@ def test_filter_scores_only_lifted_camera_cells_with_the_same_output_and_gradien
     camera = CameraFeatures(bev=cam_bev, grid=grid, valid=torch.ones(2, dtype=torch.bool),
                             occupancy=torch.ones(2, 1, 8, 16))  # the frustum covers every cell
     torch.manual_seed(0)
-    fusion = BM2CPModalFusion(channels=4, strategy="biased", num_heads=2, token_grid=(2, 4)).train()
+    fusion = BiasedModalFusion(channels=4, num_heads=2, token_grid=(2, 4)).train()
     seen = {}
     forward = fusion.filter.forward
 

@@ -5,12 +5,14 @@ sensed them (:mod:`modal_categories`), from the encoders' occupancies of *valid*
 occupancy may be any coverage (depth mass or frustum): only ``occupancy > 0`` is used, and a covered cell with
 zero camera features fuses exactly as a LiDAR-only one (the residual below).
 
-- ``biased`` (BM2CP, LiDAR-guided): hybrid ``v~_H = v_L + W_C (ReLU(Conv(v_L)) * v_C)`` (1x1 convolutions: the
+Each strategy is a class (Table 3a's rows), sharing the categorisation of :class:`CategorisedModalFusion`:
+
+- :class:`BiasedModalFusion` (BM2CP, LiDAR-guided): hybrid ``v~_H = v_L + W_C (ReLU(Conv(v_L)) * v_C)`` (1x1 convolutions: the
   paper fuses "cells from the same position"); camera-only ``A * v_C`` with the LiDAR-guided
   :class:`CameraVoxelFilter` (soft in training, hard at test); LiDAR-only and normal cells: identity.
-- ``equal`` (the ablation's symmetric fusion, our reading): hybrid ``v~_H = v_L + W_C v_C`` with no LiDAR gating,
+- :class:`EqualModalFusion` (the ablation's symmetric fusion, our reading): hybrid ``v~_H = v_L + W_C v_C`` with no LiDAR gating,
   camera-only cells unfiltered, LiDAR-only identity.
-- ``none`` (no modal fusion, our reading of "No"): ``v_L + v_C`` in every cell.
+- :class:`SumModalFusion` (no modal fusion, our reading of "No"): ``v_L + v_C`` in every cell.
 
 Residual hybrid (our choice): the paper's ``Conv([ReLU(Conv(v_L)) * v_C, v_L])`` (Fig. 3a) is linear in its
 input, ``W_C (g * v_C) + W_L v_L + b``; we fix ``W_L = I`` and ``b = 0`` (a residual in the sense of He et al.
@@ -25,7 +27,7 @@ The output's ``modality`` holds every cell's category for the preference map.
 
 from __future__ import annotations
 
-from typing import Literal
+import abc
 
 import torch
 from torch import nn
@@ -33,9 +35,6 @@ from torch import nn
 from bm2cp.models.fusion.modal_categories import voxel_categories
 from bm2cp.models.fusion.modal_filter import CameraVoxelFilter
 from bm2cp.models.parts import AgentFeatures, CameraFeatures, CellModality, ModalFusion
-
-ModalStrategy = Literal["biased", "equal", "none"]
-
 
 def _zeros_like_other(other: AgentFeatures, channels: int) -> AgentFeatures:
     a, _, ny, nx = other.bev.shape
@@ -47,37 +46,17 @@ def _zeros_like_other(other: AgentFeatures, channels: int) -> AgentFeatures:
     )
 
 
-class BM2CPModalFusion(ModalFusion):
-    """LiDAR + camera BEV (same grid, same channels) -> fused BEV with per-cell modality.
+class CategorisedModalFusion(ModalFusion, abc.ABC):
+    """LiDAR + camera BEV (same grid, same channels) -> fused BEV with per-cell modality; subclasses fuse the
+    categorised cells (:meth:`_fuse`).
 
     Args:
         channels: channels of both inputs and of the output.
-        strategy: ``"biased"`` / ``"equal"`` / ``"none"``.
-        num_heads, token_grid, filter_threshold: camera filter settings (``biased`` only).
     """
 
-    def __init__(
-        self,
-        *,
-        channels: int,
-        strategy: ModalStrategy = "biased",
-        num_heads: int = 4,
-        token_grid: tuple[int, int] = (8, 16),
-        filter_threshold: float = 0.5,
-    ) -> None:
+    def __init__(self, *, channels: int) -> None:
         super().__init__()
-        if strategy not in ("biased", "equal", "none"):
-            raise ValueError(f"modal fusion strategy must be 'biased', 'equal' or 'none', got {strategy!r}")
         self.out_channels = channels
-        self.strategy = strategy
-        if strategy == "biased":
-            self.gate = nn.Conv2d(channels, channels, 1)
-            self.hybrid = nn.Conv2d(channels, channels, 1, bias=False)  # W_C: no bias, so f(v_L, 0) = 0
-            self.filter = CameraVoxelFilter(
-                channels=channels, num_heads=num_heads, token_grid=token_grid, threshold=filter_threshold
-            )
-        elif strategy == "equal":
-            self.hybrid = nn.Conv2d(channels, channels, 1, bias=False)
 
     def forward(self, lidar: AgentFeatures | None, camera: CameraFeatures | None) -> AgentFeatures:
         if lidar is None and camera is None:
@@ -107,22 +86,56 @@ class BM2CPModalFusion(ModalFusion):
             modality=cat,
         )
 
+    @abc.abstractmethod
     def _fuse(self, v_l: torch.Tensor, v_c: torch.Tensor, occ_l: torch.Tensor, cat: torch.Tensor) -> torch.Tensor:
-        if self.strategy == "none":
-            return v_l + v_c
-        hybrid = cat == int(CellModality.HYBRID)
-        cam_only = cat == int(CellModality.CAMERA)
-        lidar_only = cat == int(CellModality.LIDAR)
-        if self.strategy == "biased":
-            fused_h = v_l + self.hybrid(torch.relu(self.gate(v_l)) * v_c)
-            # Only camera-only cells that hold a camera feature are filtered: the frustum covers many cells no
-            # lifted pixel reaches (zero features, about 90 % of them at lite), where any weight gives the
-            # same 0 and the same (zero) gradient, and the filter's cost is linear in the cells it scores.
-            lifted = cam_only & (v_c != 0).any(dim=1, keepdim=True)
-            _, mask = self.filter(lidar=v_l, lidar_occupied=occ_l, camera=v_c, camera_only=lifted)
-            fused_c = mask * v_c
-        else:
-            fused_h = v_l + self.hybrid(v_c)
-            fused_c = v_c
-        h, c, l = (m.to(v_l.dtype) for m in (hybrid, cam_only, lidar_only))
-        return h * fused_h + c * fused_c + l * v_l  # normal cells stay 0
+        """Masked LiDAR / camera maps (A, C, ny, nx), the LiDAR occupancy and the cell categories -> fused map."""
+
+
+def _blend(v_l: torch.Tensor, fused_h: torch.Tensor, fused_c: torch.Tensor, cat: torch.Tensor) -> torch.Tensor:
+    """Hybrid cells from ``fused_h``, camera-only ones from ``fused_c``, LiDAR-only ones ``v_l``, normal ones 0."""
+    h, c, l = ((cat == int(m)).to(v_l.dtype) for m in (CellModality.HYBRID, CellModality.CAMERA, CellModality.LIDAR))
+    return h * fused_h + c * fused_c + l * v_l
+
+
+class BiasedModalFusion(CategorisedModalFusion):
+    """BM2CP's LiDAR-guided fusion (module docstring).
+
+    Args:
+        channels: as :class:`CategorisedModalFusion`.
+        num_heads, token_grid, filter_threshold: the camera filter's settings (:class:`CameraVoxelFilter`).
+    """
+
+    def __init__(self, *, channels: int, num_heads: int = 4, token_grid: tuple[int, int] = (8, 16),
+                 filter_threshold: float = 0.5) -> None:
+        super().__init__(channels=channels)
+        self.gate = nn.Conv2d(channels, channels, 1)
+        self.hybrid = nn.Conv2d(channels, channels, 1, bias=False)  # W_C: no bias, so f(v_L, 0) = 0
+        self.filter = CameraVoxelFilter(channels=channels, num_heads=num_heads, token_grid=token_grid,
+                                        threshold=filter_threshold)
+
+    def _fuse(self, v_l: torch.Tensor, v_c: torch.Tensor, occ_l: torch.Tensor, cat: torch.Tensor) -> torch.Tensor:
+        fused_h = v_l + self.hybrid(torch.relu(self.gate(v_l)) * v_c)
+        # Only camera-only cells that hold a camera feature are filtered: the frustum covers many cells no
+        # lifted pixel reaches (zero features, about 90 % of them at lite), where any weight gives the same 0
+        # and the same (zero) gradient, and the filter's cost is linear in the cells it scores.
+        lifted = (cat == int(CellModality.CAMERA)) & (v_c != 0).any(dim=1, keepdim=True)
+        _, mask = self.filter(lidar=v_l, lidar_occupied=occ_l, camera=v_c, camera_only=lifted)
+        return _blend(v_l, fused_h, mask * v_c, cat)
+
+
+class EqualModalFusion(CategorisedModalFusion):
+    """Table 3a's symmetric fusion: hybrid ``v_L + W_C v_C``, camera-only cells unfiltered."""
+
+    def __init__(self, *, channels: int) -> None:
+        super().__init__(channels=channels)
+        self.hybrid = nn.Conv2d(channels, channels, 1, bias=False)
+
+    def _fuse(self, v_l: torch.Tensor, v_c: torch.Tensor, occ_l: torch.Tensor, cat: torch.Tensor) -> torch.Tensor:
+        return _blend(v_l, v_l + self.hybrid(v_c), v_c, cat)
+
+
+class SumModalFusion(CategorisedModalFusion):
+    """Table 3a's "no modal fusion": ``v_L + v_C`` in every cell."""
+
+    def _fuse(self, v_l: torch.Tensor, v_c: torch.Tensor, occ_l: torch.Tensor, cat: torch.Tensor) -> torch.Tensor:
+        return v_l + v_c
