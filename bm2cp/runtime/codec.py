@@ -149,8 +149,8 @@ class Codec:
         shape, vshape = tuple(dims[:nd_shape]), tuple(dims[nd_shape:])
         pose = np.eye(4)
         pose[:3] = np.asarray(pose_rows, dtype=np.float64).reshape(3, 4)
-        if not np.isfinite(pose).all():
-            raise MalformedMessage("non-finite pose")
+        if not _plausible_pose(pose):
+            raise MalformedMessage("the pose is not a rigid transform within 100 km")
         kind: MessageKind = KINDS_BY_CODE[kind_code]  # type: ignore[assignment]
         values = self._values(frame[body_start + index_len:end], value_code, kind, vshape, sparse=index_code != 0)
         indices = None
@@ -180,9 +180,23 @@ class Codec:
                 return np.frombuffer(data, dtype=dtype.newbyteorder("<")).astype(dtype).reshape(shape)
             if code not in FLOAT_CODINGS:
                 raise MalformedMessage(f"unknown value code {code}")
-            return FLOAT_CODINGS[code].decode(data, shape=shape, channel_axis=channel_axis(kind, len(shape), not sparse))
+            values = FLOAT_CODINGS[code].decode(data, shape=shape, channel_axis=channel_axis(kind, len(shape), not sparse))
+            if not np.isfinite(values).all():  # no encoder writes them (ValueEncodeError)
+                raise MalformedMessage("non-finite message values")
+            return values
         except ValueDecodeError as exc:
             raise MalformedMessage(str(exc)) from None
+
+
+_MAX_TRANSLATION_M = 1e5  # the datasets' bound on poses (bm2cp.data.opv2v_fields): V2X range is < 1 km
+
+
+def _plausible_pose(pose: np.ndarray) -> bool:
+    """A finite rotation (orthonormal within 1e-4, det +1) and a translation within 100 km."""
+    if not np.isfinite(pose).all() or np.abs(pose[:3, 3]).max() > _MAX_TRANSLATION_M:
+        return False
+    r = pose[:3, :3]
+    return bool(np.abs(r.T @ r - np.eye(3)).max() < 1e-4 and np.linalg.det(r) > 0)
 
 
 def channel_axis(kind: str, ndim: int, dense: bool) -> int | None:

@@ -1,0 +1,76 @@
+"""Fuzz target of the runtime's frame decoder (:mod:`bm2cp.runtime.codec`): mutated frames of every message
+kind, signed and not, in every value coding. A frame either decodes into a consistent message or raises
+:class:`~bm2cp.runtime.codec.MalformedMessage`."""
+
+from __future__ import annotations
+
+import random
+import struct
+import zlib
+from pathlib import Path
+
+import torch
+
+from bm2cp.models.comm.message import Message, pack_bev
+from bm2cp.runtime.auth import TAG_BYTES
+from bm2cp.runtime.codec import Codec, Decoded, WireHeader
+from bm2cp.runtime.values import Float16Values, Float32Values, Int8Values
+from fuzz_core import Target, mutate_bytes
+
+_CODEC = Codec()
+
+
+def _seed_messages() -> list[Message]:
+    g = torch.Generator().manual_seed(0)
+    feats = torch.relu(torch.randn(4, 6, 8, generator=g))
+    t = torch.eye(4)
+    t[:2, 3] = torch.tensor([3.5, -1.25])
+    return [
+        pack_bev(sender=1, receiver=0, features=feats, mask=(torch.rand(1, 6, 8, generator=g) < 0.3).float(),
+                 transform=t),
+        pack_bev(sender=1, receiver=0, features=feats, mask=(torch.rand(1, 6, 8, generator=g) < 0.9).float()),
+        pack_bev(sender=2, receiver=0, features=feats, mask=None, transform=t),
+        Message(sender=1, receiver=0, kind="boxes", values=torch.randn(3, 8, generator=g), transform=t),
+        Message(sender=1, receiver=0, kind="points", values=torch.randn(20, 4, generator=g)),
+        Message(sender=1, receiver=2, kind="depth", values=torch.tensor([3, 9, 47], dtype=torch.int8),
+                indices=torch.tensor([0, 5, 11]), shape=(1, 3, 4)),
+        Message(sender=0, receiver=1, kind="request", values=torch.randn(16, generator=g)),
+        Message(sender=1, receiver=0, kind="match", values=torch.tensor([0.7])),
+    ]
+
+
+def _seeds() -> list[bytes]:
+    out = []
+    for i, m in enumerate(_seed_messages()):
+        coding = (Float32Values(), Float16Values(), Int8Values())[i % 3]
+        codec = Codec(features=coding, geometry=coding)
+        out.append(codec.encode(m, WireHeader(timestamp_ns=10**9 * i, grid_id=7), key=b"k" * 32 if i % 2 else None))
+    return out
+
+
+def _check(d: Decoded) -> None:
+    m = d.message
+    assert m.values.shape[0] == (m.indices.shape[0] if m.indices is not None else m.values.shape[0])
+    if m.indices is not None:
+        slots = int(torch.tensor(m.shape).prod()) // max(1, int(torch.tensor(m.values.shape[1:]).prod()))
+        assert m.indices.numel() == 0 or (0 <= int(m.indices.min()) and int(m.indices.max()) < slots)
+    if m.values.is_floating_point():
+        assert torch.isfinite(m.values).all()
+    assert m.transform.shape == (4, 4) and torch.isfinite(m.transform).all()
+
+
+def _with_crc(frame: bytes, signed: bool) -> bytes:
+    """The frame with its CRC recomputed (as a forger or a buggy sender would), tag bytes kept."""
+    body = frame[: len(frame) - 4 - (TAG_BYTES if signed else 0)] if len(frame) > 4 + TAG_BYTES else frame[:-4]
+    tail = frame[len(body) + 4:]
+    return body + struct.pack("<I", zlib.crc32(body)) + tail
+
+
+def wire_target(work: Path) -> Target:
+    def mutate(seed: bytes, rng: random.Random, pool: list[bytes]) -> bytes:
+        out = mutate_bytes(seed, rng, pool)
+        # Half the inputs get a valid CRC, so the decoder's own checks (lengths, kinds, shapes, indices,
+        # values) are reached, not only the checksum.
+        return _with_crc(out, signed=bool(len(out) > 5 and out[5] & 1)) if rng.random() < 0.5 else out
+
+    return Target(name="wire-frame", seeds=_seeds(), mutate=mutate, parse=_CODEC.decode, check=_check)
