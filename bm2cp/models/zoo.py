@@ -82,10 +82,7 @@ def resolved_params(name: str, params: dict[str, Any] | None = None) -> dict[str
     """Every setting of model ``name`` with ``params`` applied, as plain data. Building from it gives the same
     model as building from ``params`` today, and keeps giving it when a preset YAML changes later: a run stores
     these, not the few keys it was given."""
-    if name not in _BUILDERS:
-        _import_builder_modules()
-    if name not in _BUILDERS:
-        raise ConfigError(f"model.name: unknown model {name!r}; known: {sorted(_BUILDERS)}")
+    _require(name)
     return _RESOLVERS[name](dict(params or {}))
 
 
@@ -93,6 +90,11 @@ def is_registered(name: str) -> bool:
     if name not in _BUILDERS:
         _import_builder_modules()
     return name in _BUILDERS
+
+
+def _require(name: str) -> None:
+    if not is_registered(name):
+        raise ConfigError(f"model.name: unknown model {name!r}; known: {sorted(_BUILDERS)}")
 
 
 def _import_builder_modules() -> None:
@@ -111,10 +113,7 @@ def available_models() -> list[str]:
 
 def build_model(name: str, params: dict[str, Any] | None = None) -> nn.Module:
     """The model ``name`` built from ``params``; unknown names or bad parameters raise ConfigError."""
-    if name not in _BUILDERS:
-        _import_builder_modules()
-    if name not in _BUILDERS:
-        raise ConfigError(f"model.name: unknown model {name!r}; known: {sorted(_BUILDERS)}")
+    _require(name)
     return _BUILDERS[name](dict(params or {}))
 
 
