@@ -20,6 +20,7 @@ from typing import Any, TypeVar
 
 import yaml
 
+from bm2cp.data.io.files import atomic_write_bytes
 from bm2cp.errors import ConfigError
 
 T = TypeVar("T")
@@ -315,6 +316,4 @@ def dump_config(cfg: Any, path: str | Path) -> None:
     """Write the resolved config as YAML (atomically)."""
     p = Path(path)
     p.parent.mkdir(parents=True, exist_ok=True)
-    tmp = p.with_suffix(p.suffix + ".tmp")
-    tmp.write_text(yaml.safe_dump(config_to_dict(cfg), sort_keys=False))
-    tmp.replace(p)
+    atomic_write_bytes(p, yaml.safe_dump(config_to_dict(cfg), sort_keys=False).encode("utf-8"))

@@ -17,7 +17,6 @@ TensorBoard purges the events after it.
 from __future__ import annotations
 
 import math
-import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
@@ -28,6 +27,7 @@ from torch.nn.parallel import DistributedDataParallel
 from torch.utils.data import DataLoader
 from tqdm import tqdm
 
+from bm2cp.data.io.files import atomic_write_bytes
 from bm2cp.config import short_text
 from bm2cp.engine.builders import Components, build_components
 from bm2cp.engine.checkpoint import (MODEL_FILE, CheckpointManager, LoadedState, TrainState, load_model_weights,
@@ -162,8 +162,7 @@ class _Trainer:
                 if changed:
                     self.log.info(f"note: resuming with settings that differ from {run_dir / 'config.yaml'}: "
                                   + ", ".join(changed[:12]) + (" ..." if len(changed) > 12 else ""))
-            (run_dir / "config.yaml.tmp").write_text(self.config_yaml)
-            os.replace(run_dir / "config.yaml.tmp", run_dir / "config.yaml")
+            atomic_write_bytes(run_dir / "config.yaml", self.config_yaml.encode("utf-8"))
             if resumed_from is not None:
                 self.log.truncate_after(self.state.step)
                 self.log.info(f"resumed from {resumed_from} (epoch {self.state.epoch}, step {self.state.step})")

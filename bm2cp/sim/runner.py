@@ -19,6 +19,7 @@ from pathlib import Path
 import yaml
 from tqdm import tqdm
 
+from bm2cp.data.io.files import atomic_write_bytes
 from bm2cp.config import config_to_dict
 from bm2cp.errors import ConfigError
 from bm2cp.sim.config import SimConfig
@@ -51,9 +52,7 @@ def _marker(out: Path, spec: ScenarioSpec) -> Path:
 def _mark_done(out: Path, spec: ScenarioSpec) -> None:
     path = _marker(out, spec)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text(yaml.safe_dump({"seed": spec.seed, "index": spec.index, "frames": spec.frames}))
-    tmp.replace(path)
+    atomic_write_bytes(path, yaml.safe_dump({"seed": spec.seed, "index": spec.index, "frames": spec.frames}).encode())
 
 
 def _check_config(out: Path, cfg: SimConfig) -> None:
@@ -65,9 +64,7 @@ def _check_config(out: Path, cfg: SimConfig) -> None:
                               "use a new --out folder or the same preset and overrides")
         return
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text(current)
-    tmp.replace(path)
+    atomic_write_bytes(path, current.encode())  # a unique temporary name: simulate --shard runs side by side
 
 
 def _protocol(cfg: SimConfig, spec: ScenarioSpec, sim: ScenarioSimulator) -> dict:
