@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from bm2cp.engine.builders import build_dataset
-from bm2cp.engine.evaluation import frame_id
+from bm2cp.eval.scoring import frame_id
 from bm2cp.engine.experiment import load_experiment
 from bm2cp.errors import BM2CPError
 from bm2cp.eval.predictions import load_predictions
