@@ -285,13 +285,14 @@ def read_config_file(path: str | Path, *, depth: int = 0) -> dict:
         raise ConfigError(f"{p}: base: expected the path of a base config file, got {short_repr(base)}")
     if depth >= MAX_BASES:
         raise ConfigError(f"{p}: base: more than {MAX_BASES} levels of base files (a cycle?)")
-    return _merge(read_config_file(p.resolve().parent / base, depth=depth + 1), data)
+    return merge_mappings(read_config_file(p.resolve().parent / base, depth=depth + 1), data)
 
 
-def _merge(base: dict, over: dict) -> dict:
+def merge_mappings(base: dict, over: dict) -> dict:
+    """``over`` merged into ``base`` recursively (mappings merge, other values replace)."""
     out = dict(base)
     for k, v in over.items():
-        out[k] = _merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+        out[k] = merge_mappings(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
     return out
 
 

@@ -25,28 +25,11 @@ import argparse
 import sys
 from pathlib import Path
 
+from bm2cp.commands.arguments import number, positive_int
 from bm2cp.errors import ConfigError
 
 NAME = "eval"
 HELP = "evaluate a trained model (AP@0.3/0.5/0.7, communication volume)"
-
-
-def _number(text: str) -> float:
-    """A float; whether it is finite and >= 0 is checked with the other settings (one-line ConfigError)."""
-    try:
-        return float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-
-
-def _positive_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
-    return value
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -62,20 +45,20 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--pose-boxes", choices=("lidar", "all"), default="lidar",
                         help="with --pose-correction: each agent's own boxes come from its LiDAR alone (default, "
                         "the paper's; a camera model's missing-camera path) or from all its own sensors")
-    parser.add_argument("--noise-std", type=_number, default=None, metavar="M",
+    parser.add_argument("--noise-std", type=number, default=None, metavar="M",
                         help="localization noise std on collaborators: M metres on x, y and M degrees on yaw")
     parser.add_argument("--sensors", default=None, metavar="SETTING",
                         help="sensor availability, e.g. ego=camera,nearby=lidar (see bm2cp.data.sensors)")
-    parser.add_argument("--max-agents", type=_positive_int, default=None, metavar="N",
+    parser.add_argument("--max-agents", type=positive_int, default=None, metavar="N",
                         help="at most N agents per sample, ego included")
-    parser.add_argument("--max-cameras", type=_positive_int, default=None, metavar="N",
+    parser.add_argument("--max-cameras", type=positive_int, default=None, metavar="N",
                         help="only each agent's first N cameras (dataset order)")
     parser.add_argument("--per-frame-order", action="store_true",
                         help="rank detections in per-frame order as the older code did (default: global)")
     parser.add_argument("--save-predictions", type=Path, default=None, metavar="FILE",
                         help="write per-frame detections and GT (.npz) for bm2cp score")
     parser.add_argument("--viz", type=int, default=0, metavar="N", help="draw the first N frames in BEV")
-    parser.add_argument("--batch-size", type=_positive_int, default=None, help="default: the training batch size")
+    parser.add_argument("--batch-size", type=positive_int, default=None, help="default: the training batch size")
     parser.add_argument("--device", default=None, help="auto, cpu, cuda, cuda:<i> (default: the config's)")
     parser.add_argument("--out", type=Path, default=None, metavar="RESULT", help="result file (.yaml / .json)")
 

@@ -19,20 +19,11 @@ import math
 import sys
 from pathlib import Path
 
+from bm2cp.commands.arguments import number, positive_int
 from bm2cp.errors import ConfigError
 
 NAME = "replay"
 HELP = "replay a split through the V2X runtime (codec, emulated links, deadlines, authentication)"
-
-
-def _number(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if math.isnan(value):
-        raise argparse.ArgumentTypeError("must be a number, not nan")
-    return value
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -41,16 +32,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--split", default=None, help="split to replay (default: the config's test split)")
     parser.add_argument("--codec", choices=("fp32", "fp16", "int8"), default="fp32",
                         help="feature values on the wire (geometry, i.e. points and boxes, stays fp32)")
-    parser.add_argument("--rate-mbps", type=_number, default=math.inf, metavar="R", help="link rate (default: unlimited)")
-    parser.add_argument("--latency-ms", type=_number, default=0.0, metavar="L")
-    parser.add_argument("--jitter-ms", type=_number, default=0.0, metavar="J")
-    parser.add_argument("--loss", type=_number, default=0.0, metavar="P", help="packet loss probability")
-    parser.add_argument("--deadline-ms", type=_number, default=100.0, metavar="D",
+    parser.add_argument("--rate-mbps", type=number, default=math.inf, metavar="R", help="link rate (default: unlimited)")
+    parser.add_argument("--latency-ms", type=number, default=0.0, metavar="L")
+    parser.add_argument("--jitter-ms", type=number, default=0.0, metavar="J")
+    parser.add_argument("--loss", type=number, default=0.0, metavar="P", help="packet loss probability")
+    parser.add_argument("--deadline-ms", type=number, default=100.0, metavar="D",
                         help="the ego fuses what arrived within D ms of the sensor time (default 100: 10 Hz)")
-    parser.add_argument("--compute-ms", type=_number, default=0.0, metavar="C",
+    parser.add_argument("--compute-ms", type=number, default=0.0, metavar="C",
                         help="messages leave C ms after the sensor time (the agents' compute budget)")
     parser.add_argument("--key-file", type=Path, default=None, help="fleet key: sign and verify (HMAC-SHA256)")
-    parser.add_argument("--frames", type=int, default=None, metavar="N", help="only the first N frames")
+    parser.add_argument("--frames", type=positive_int, default=None, metavar="N", help="only the first N frames")
     parser.add_argument("--seed", type=int, default=0, help="seed of the links' loss and jitter")
     parser.add_argument("--device", default=None, help="auto, cpu, cuda, cuda:<i> (default: the config's)")
     parser.add_argument("--save-predictions", type=Path, default=None, metavar="FILE")

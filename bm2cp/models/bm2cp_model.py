@@ -24,6 +24,7 @@ from __future__ import annotations
 
 from typing import Any, Callable
 
+from bm2cp.config import config_to_dict
 from bm2cp.errors import ConfigError
 from bm2cp.models.bm2cp_config import BM2CPConfig, bm2cp_config
 from bm2cp.models.config import merge_params
@@ -40,7 +41,7 @@ from bm2cp.models.fusion.modal_fusion import (
     BiasedModalFusion, CategorisedModalFusion, EqualModalFusion, SumModalFusion,
 )
 from bm2cp.models.parts import AuxiliaryLoss, CollabFusion
-from bm2cp.models.zoo import anchor_head, bev_backbone, pillar_encoder, plain, register
+from bm2cp.models.zoo import anchor_head, bev_backbone, pillar_encoder, register
 
 
 # Table 3's rows, by the config names of their classes: the only place a name becomes a part.
@@ -108,9 +109,9 @@ def bm2cp_params(params: dict[str, Any]) -> dict[str, Any]:
     """Every BM2CP setting with ``params`` applied, as one flat mapping like ``params`` (detector keys but the
     unused Where2comm ``comm`` section, plus the BM2CP sections)."""
     cfg = bm2cp_config(params)
-    detector = plain(cfg.detector)
+    detector = config_to_dict(cfg.detector)
     detector.pop("comm")
-    return {**detector, **plain(cfg.bm2cp)}
+    return {**detector, **config_to_dict(cfg.bm2cp)}
 
 
 @register("bm2cp", resolve=bm2cp_params)

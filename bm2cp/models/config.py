@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
-from bm2cp.config import config_from_dict, read_yaml_mapping
+from bm2cp.config import config_from_dict, merge_mappings, read_yaml_mapping
 from bm2cp.errors import ConfigError
 from bm2cp.models.backbones.resnet_bev import Upsample
 from bm2cp.models.collaboration import ConfidenceInput
@@ -266,12 +266,7 @@ class DetectorConfig:
     distill: DistillConfig = field(default_factory=DistillConfig)
 
 
-def merge_params(base: dict, over: dict) -> dict:
-    """``over`` merged into ``base`` recursively (mappings merge, other values replace)."""
-    out = dict(base)
-    for k, v in over.items():
-        out[k] = merge_params(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
-    return out
+merge_params = merge_mappings  # model params merge over their preset like config files over their base
 
 
 def detector_config(params: dict[str, Any] | None = None) -> DetectorConfig:

@@ -12,7 +12,6 @@ Methods here: ``no_fusion``, ``late``, ``early``, ``fcooper`` (alias ``max``), `
 
 from __future__ import annotations
 
-import dataclasses
 import importlib
 import math
 import pkgutil
@@ -20,6 +19,7 @@ from typing import Any, Callable
 
 from torch import nn
 
+from bm2cp.config import config_to_dict
 from bm2cp.errors import ConfigError
 from bm2cp.models.backbones.identity import IdentityBackbone
 from bm2cp.models.backbones.resnet_bev import ResNetBEVBackbone
@@ -48,20 +48,9 @@ _BUILDERS: dict[str, Builder] = {}
 _RESOLVERS: dict[str, Resolver] = {}
 
 
-def plain(value: Any) -> Any:
-    """A config dataclass (or anything inside one) as YAML-safe plain data: mappings, lists and scalars."""
-    if dataclasses.is_dataclass(value):
-        return {f.name: plain(getattr(value, f.name)) for f in dataclasses.fields(value)}
-    if isinstance(value, dict):
-        return {k: plain(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [plain(v) for v in value]
-    return value
-
-
 def detector_params(params: dict[str, Any]) -> dict[str, Any]:
     """Every setting of a PointPillars-family detector with ``params`` applied (its :class:`DetectorConfig`)."""
-    return plain(detector_config(params))
+    return config_to_dict(detector_config(params))
 
 
 def register(name: str, *, resolve: Resolver = detector_params) -> Callable[[Builder], Builder]:

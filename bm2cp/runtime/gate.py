@@ -40,6 +40,7 @@ class Gate:
     max_age_ns: int = 1_000_000_000
     dropped: Counter = field(default_factory=Counter)
     accepted: int = 0
+    last_drop: str = ""
     _last: dict[tuple[int, str, int], int] = field(default_factory=dict)
 
     def accept(self, frame: bytes, *, now_ns: int) -> Decoded | None:
@@ -73,4 +74,5 @@ class Gate:
 
     def _drop(self, reason: str) -> None:
         self.dropped[reason] += 1
+        self.last_drop = reason
         return None

@@ -73,10 +73,9 @@ class Wire:
                 self._fail(out, m, "late")
                 continue
             gate = self.gate(m.receiver)
-            before = Counter(gate.dropped)
             decoded = gate.accept(frame, now_ns=int(round(delivery.arrival_s * 1e9)))
             if decoded is None:
-                self._fail(out, m, next(iter((gate.dropped - before).elements()), "dropped"))
+                self._fail(out, m, gate.last_drop)
                 continue
             out.outcomes["delivered"] += 1
             out.in_time[-1] = True
