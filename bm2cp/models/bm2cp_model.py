@@ -32,6 +32,7 @@ from bm2cp.models.camera.depth_loss import DepthLoss
 from bm2cp.models.collaboration import FeatureFusion
 from bm2cp.models.camera.lss import LiftSplatEncoder
 from bm2cp.models.aux_losses import combine
+from bm2cp.models.depth.cooperative import DepthSources, NearbyDepth, OwnDepth, PredictedDepth
 from bm2cp.models.comm.importance import ImportanceHead, ImportanceLoss
 from bm2cp.models.comm.preference import PreferenceCommunication
 from bm2cp.models.detector import CollaborativeDetector
@@ -49,6 +50,11 @@ COLLAB_FUSIONS: dict[str, Callable[[BM2CPConfig, int], CollabFusion]] = {
     "attention": lambda cfg, c: AttentionFusion(channels=c, heads=cfg.detector.fusion.attention_heads),
     "max": lambda cfg, c: MaxFusion(channels=c),
     "concat": lambda cfg, c: ConcatFusion(channels=c, bn_momentum=cfg.detector.bn_momentum),
+}
+DEPTH_SOURCES: dict[str, Callable[[BM2CPConfig], DepthSources]] = {
+    "none": lambda cfg: PredictedDepth(),
+    "ego": lambda cfg: OwnDepth(),
+    "all": lambda cfg: NearbyDepth(ego_only=cfg.bm2cp.camera.share_depth_with == "ego"),
 }
 MODAL_FUSIONS: dict[str, Callable[[BM2CPConfig, int], CategorisedModalFusion]] = {
     "biased": lambda cfg, c: BiasedModalFusion(channels=c, num_heads=cfg.bm2cp.modal.num_heads,
@@ -72,8 +78,8 @@ def build_bm2cp_from_config(cfg: BM2CPConfig) -> CollaborativeDetector:
                 grid=lidar.grid, out_channels=channels, num_bins=cam_cfg.num_bins, d_min=cam_cfg.d_min,
                 d_max=cam_cfg.d_max, bin_mode=cam_cfg.bin_mode, widths=tuple(cam_cfg.widths),
                 blocks_per_stage=cam_cfg.blocks_per_stage, head_channels=cam_cfg.head_channels,
-                z_range=None if cam_cfg.z_range is None else tuple(cam_cfg.z_range), depth_mode=cam_cfg.depth_mode,
-                share_depth_with=cam_cfg.share_depth_with,
+                z_range=None if cam_cfg.z_range is None else tuple(cam_cfg.z_range),
+                depth_sources=DEPTH_SOURCES[cam_cfg.depth_mode](cfg),
             )
         modal = MODAL_FUSIONS[ours.modal.strategy](cfg, channels)
         backbone = bev_backbone(shared, in_channels=channels)

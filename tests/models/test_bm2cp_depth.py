@@ -4,7 +4,9 @@ import numpy as np
 import torch
 
 from bm2cp.models.camera.depth_bins import DepthBins
-from bm2cp.models.depth.cooperative import SOURCE_NEARBY, SOURCE_OWN, SOURCE_PREDICTED, CooperativeDepth
+from bm2cp.models.depth.cooperative import (
+    SOURCE_NEARBY, SOURCE_OWN, SOURCE_PREDICTED, CooperativeDepth, NearbyDepth, OwnDepth, PredictedDepth,
+)
 from bm2cp.models.depth.projection import project_min_depth
 from bm2cp_testkit import camera_rig, pixel_ray_point, pose, random_points
 
@@ -59,7 +61,8 @@ def test_occluded_pixel_takes_the_collaborators_depth_only_in_mode_all():
     bins = DepthBins(d_min=2.0, d_max=50.0, num_bins=48)
     idx = lambda d: int(bins.index(torch.tensor(d)))  # noqa: E731
     scene = _occlusion_scene()
-    res = {m: CooperativeDepth(bins=bins, mode=m)(**scene) for m in ("none", "ego", "all")}
+    sources = {"none": PredictedDepth(), "ego": OwnDepth(), "all": NearbyDepth()}
+    res = {m: CooperativeDepth(bins=bins, sources=src)(**scene) for m, src in sources.items()}
     row = lambda t: t[0, 0, 1].tolist()  # noqa: E731  ego camera, feature row 1
     assert row(res["none"].bins) == [-1] * 6
     assert row(res["ego"].bins) == [-1, -1, idx(20.0), idx(15.0), -1, -1]
@@ -82,13 +85,13 @@ def test_share_with_ego_only_and_missing_lidar():
     bins = DepthBins(d_min=2.0, d_max=50.0, num_bins=48)
     scene = _occlusion_scene()
     scene["cam_valid"] = torch.tensor([[True], [True]])
-    both = CooperativeDepth(bins=bins, mode="all")(**scene)
+    both = CooperativeDepth(bins=bins)(**scene)
     assert {(m.sender, m.receiver) for m in both.messages[0]} == {(1, 0), (0, 1)}
-    ego_only = CooperativeDepth(bins=bins, mode="all", share_with="ego")(**scene)
+    ego_only = CooperativeDepth(bins=bins, sources=NearbyDepth(ego_only=True))(**scene)
     assert {(m.sender, m.receiver) for m in ego_only.messages[0]} == {(1, 0)}
     scene["points"] = [scene["points"][0], None]
     scene["has_lidar"] = torch.tensor([True, False])
-    no_coop_lidar = CooperativeDepth(bins=bins, mode="all")(**scene)
+    no_coop_lidar = CooperativeDepth(bins=bins)(**scene)
     assert {(m.sender, m.receiver) for m in no_coop_lidar.messages[0]} == {(0, 1)}
     assert int((no_coop_lidar.source[0] == SOURCE_NEARBY).sum()) == 0
 
@@ -107,3 +110,13 @@ def test_depth_loss_is_cross_entropy_on_target_pixels_only():
     assert float(logits.grad[0, 0, :, 0, 0].abs().sum()) == 0.0 and float(logits.grad[0, 0, :, 1, 2].abs().sum()) > 0
     none = depth_cross_entropy(logits, torch.full_like(target, -1))
     assert float(none.detach()) == 0.0 and none.requires_grad
+
+
+def test_table3b_variants_build_their_depth_sources():
+    from bm2cp.models.zoo import build_model
+
+    kinds = {name: type(build_model(name, {"scale": "lite"}).camera_encoder.depth.sources)
+             for name in ("bm2cp", "bm2cp_depth_ego", "bm2cp_depth_none")}
+    assert kinds == {"bm2cp": NearbyDepth, "bm2cp_depth_ego": OwnDepth, "bm2cp_depth_none": PredictedDepth}
+    ego_only = build_model("bm2cp", {"scale": "lite", "camera": {"share_depth_with": "ego"}})
+    assert ego_only.camera_encoder.depth.sources == NearbyDepth(ego_only=True)

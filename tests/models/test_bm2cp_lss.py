@@ -5,6 +5,7 @@ import torch
 
 from bm2cp.models.camera.frustum import frustum_points
 from bm2cp.models.camera.lss import LiftSplatEncoder
+from bm2cp.models.depth.cooperative import NearbyDepth, PredictedDepth
 from bm2cp_testkit import LITE_GRID, camera_rig, make_batch
 
 
@@ -112,7 +113,7 @@ def test_frustum_coverage_matches_a_dense_float64_reference():
 
 def test_camera_occupancy_is_the_frustum_not_the_depth_mass():
     torch.manual_seed(4)
-    enc = LiftSplatEncoder(grid=LITE_GRID, out_channels=4, num_bins=6, widths=(8, 8, 8), depth_mode="none").eval()
+    enc = LiftSplatEncoder(grid=LITE_GRID, out_channels=4, num_bins=6, widths=(8, 8, 8), depth_sources=PredictedDepth()).eval()
     batch = make_batch(record_len=(2,), num_cams=2, seed=5)
     other = make_batch(record_len=(2,), num_cams=2, seed=5)
     other.cameras.images.mul_(-3.0).add_(2.0)  # other images: another depth distribution, same geometry
@@ -149,7 +150,7 @@ def test_frustum_uses_resized_intrinsics_over_the_whole_field_of_view():
 
 def test_invalid_cameras_contribute_nothing():
     torch.manual_seed(1)
-    enc = LiftSplatEncoder(grid=LITE_GRID, out_channels=4, num_bins=6, widths=(8, 8, 8), depth_mode="all").eval()
+    enc = LiftSplatEncoder(grid=LITE_GRID, out_channels=4, num_bins=6, widths=(8, 8, 8), depth_sources=NearbyDepth()).eval()
     batch = make_batch(record_len=(2,), num_cams=2, seed=3)
     batch.cameras.valid[1, 1] = False
     batch.cameras.images[1, 1] = 1e3  # garbage that must not leak

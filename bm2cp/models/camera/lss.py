@@ -46,7 +46,7 @@ from bm2cp.models.camera.depth_bins import BinMode, DepthBins
 from bm2cp.models.camera.frustum import frustum_coverage, frustum_points
 from bm2cp.models.camera.image_encoder import ImageEncoder
 from bm2cp.models.camera.splat import cell_index, scatter_cells
-from bm2cp.models.depth.cooperative import CooperativeDepth, DepthMode, ShareWith
+from bm2cp.models.depth.cooperative import CooperativeDepth, DepthSources
 from bm2cp.models.parts import BEVGridSpec, CameraEncoder, CameraFeatures
 
 
@@ -73,7 +73,8 @@ class LiftSplatEncoder(CameraEncoder):
         num_bins, d_min, d_max, bin_mode: depth discretisation (field: 48 LID bins over [2, 50] m on OPV2V).
         widths, blocks_per_stage, head_channels: image encoder size (stride ``2 ** len(widths)``).
         z_range: z extent of the single camera Z cell in the agent's LiDAR frame; ``None``: the grid's z range.
-        depth_mode, share_depth_with: cooperative depth settings (:class:`CooperativeDepth`).
+        depth_sources: which projected depths lift the features (:class:`DepthSources`; default BM2CP's
+            cooperative depth from every agent).
     """
 
     def __init__(
@@ -89,8 +90,7 @@ class LiftSplatEncoder(CameraEncoder):
         blocks_per_stage: int = 1,
         head_channels: int = 64,
         z_range: tuple[float, float] | None = None,
-        depth_mode: DepthMode = "all",
-        share_depth_with: ShareWith = "all",
+        depth_sources: DepthSources | None = None,
     ) -> None:
         super().__init__()
         self.grid = grid
@@ -100,7 +100,7 @@ class LiftSplatEncoder(CameraEncoder):
             widths=tuple(widths), blocks_per_stage=blocks_per_stage, head_channels=head_channels,
             num_bins=num_bins, out_channels=out_channels,
         )
-        self.depth = CooperativeDepth(bins=self.bins, mode=depth_mode, share_with=share_depth_with)
+        self.depth = CooperativeDepth(bins=self.bins, sources=depth_sources)
         z_lo, z_hi = (grid.pc_range[2], grid.pc_range[5]) if z_range is None else z_range
         if not z_lo < z_hi:
             raise ValueError(f"camera z_range: need z_min < z_max, got {z_lo}, {z_hi}")

@@ -17,16 +17,18 @@ A pixel "has a projected depth" when its nearest point lies inside the bins' ran
 nearest point outside it gives no depth (the pixel falls back), so an out-of-range occluder is never replaced
 by a farther point behind it. Cameras with ``valid = False`` get no depth and send / receive nothing.
 
-Modes (paper Table 3b): ``"none"`` no projection (pure prediction), ``"ego"`` own LiDAR only, ``"all"`` own +
-nearby. The supervision target of the depth loss is the depth of the mode; in ``"none"`` it is the own
-projection, used for the loss only (the distribution is still purely predicted), so the three modes differ in
+Which depth lifts the features is a :class:`DepthSources` strategy (paper Table 3b): :class:`PredictedDepth`
+no projection (pure prediction), :class:`OwnDepth` own LiDAR only, :class:`NearbyDepth` own + nearby (BM2CP).
+The supervision target of the depth loss is the depth of the strategy; with :class:`PredictedDepth` it is the
+own projection, used for the loss only (the distribution is still purely predicted), so the three differ in
 what lifts the features, not in whether the depth head is trained.
 """
 
 from __future__ import annotations
 
+import abc
 from dataclasses import dataclass
-from typing import Literal, Sequence
+from typing import Sequence
 
 import torch
 
@@ -34,9 +36,6 @@ from bm2cp.models.camera.depth_bins import DepthBins
 from bm2cp.models.comm.message import Message
 from bm2cp.models.depth.projection import project_min_depth
 from bm2cp.models.parts import sample_offsets
-
-DepthMode = Literal["none", "ego", "all"]
-ShareWith = Literal["all", "ego"]
 
 #: Source codes of :attr:`CooperativeDepthResult.source`.
 SOURCE_PREDICTED, SOURCE_OWN, SOURCE_NEARBY = 0, 1, 2
@@ -59,23 +58,82 @@ class CooperativeDepthResult:
     messages: list[list[Message]]
 
 
+class DepthSources(abc.ABC):
+    """Which projected depths replace the prediction (module docstring)."""
+
+    #: the Table 3b name of the strategy (``bm2cp_config`` ``camera.depth_mode``).
+    name: str
+
+    def receives(self, receiver: int, sample_start: int) -> bool:
+        """Whether agent ``receiver`` (batch row; its sample starts at row ``sample_start``) gets nearby depth."""
+        return False
+
+    @abc.abstractmethod
+    def merge(self, own: torch.Tensor, nearby: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """``own`` / ``nearby`` (..., h, w) bins, -1 where none -> (bins used, -1: predicted; source codes;
+        depth-loss target)."""
+
+
+class PredictedDepth(DepthSources):
+    """Table 3b "none": every pixel is lifted with its predicted distribution; the own projection is only
+    the depth loss's target."""
+
+    name = "none"
+
+    def merge(self, own, nearby):
+        source = torch.zeros(own.shape, dtype=torch.int8, device=own.device)
+        return torch.full_like(own, -1), source, own
+
+
+class OwnDepth(DepthSources):
+    """Table 3b "ego": the agent's own LiDAR depth where it has one, the prediction elsewhere."""
+
+    name = "ego"
+
+    def merge(self, own, nearby):
+        source = torch.zeros(own.shape, dtype=torch.int8, device=own.device)
+        source[own >= 0] = SOURCE_OWN
+        return own, source, own
+
+
+@dataclass(frozen=True)
+class NearbyDepth(DepthSources):
+    """BM2CP's cooperative depth: own depth, then nearby agents' depth where the own is missing, then the
+    prediction.
+
+    Args:
+        ego_only: only each sample's ego receives nearby depth (the collaborators then use their own LiDAR
+            only); default: every agent does.
+    """
+
+    ego_only: bool = False
+    name = "all"
+
+    def receives(self, receiver, sample_start):
+        return not self.ego_only or receiver == sample_start
+
+    def merge(self, own, nearby):
+        source = torch.zeros(own.shape, dtype=torch.int8, device=own.device)
+        source[own >= 0] = SOURCE_OWN
+        source[(own < 0) & (nearby >= 0)] = SOURCE_NEARBY
+        merged = torch.where(own >= 0, own, nearby)
+        return merged, source, merged
+
+
 class CooperativeDepth(torch.nn.Module):
     """Projected depth from own and nearby LiDAR at the depth head's feature resolution (no parameters).
 
     Args:
         bins: the depth discretisation.
-        mode: ``"none"`` / ``"ego"`` / ``"all"`` (see module doc).
-        share_with: ``"all"`` every agent receives nearby depth (default); ``"ego"`` only each sample's ego
-            does (collaborators then use their own LiDAR only).
+        sources: which depths are used (:class:`DepthSources`; default BM2CP's :class:`NearbyDepth`).
     """
 
-    def __init__(self, *, bins: DepthBins, mode: DepthMode = "all", share_with: ShareWith = "all") -> None:
+    def __init__(self, *, bins: DepthBins, sources: DepthSources | None = None) -> None:
         super().__init__()
-        if mode not in ("none", "ego", "all"):
-            raise ValueError(f"depth mode must be 'none', 'ego' or 'all', got {mode!r}")
-        if share_with not in ("all", "ego"):
-            raise ValueError(f"share_with must be 'all' or 'ego', got {share_with!r}")
-        self.bins, self.mode, self.share_with = bins, mode, share_with
+        sources = NearbyDepth() if sources is None else sources
+        if not isinstance(sources, DepthSources):
+            raise TypeError(f"sources must be a DepthSources, got {type(sources).__name__}")
+        self.bins, self.sources = bins, sources
 
     def _bin_dtype(self) -> torch.dtype:
         return torch.uint8 if self.bins.num_bins <= 255 else torch.int16
@@ -117,7 +175,7 @@ class CooperativeDepth(torch.nn.Module):
             for j in agents:  # sender: one projection of its points into all receivers' cameras at once
                 if not lidar_ok[j]:
                     continue
-                receivers = [i for i in agents if cam_any[i] and (i == j or self._receives(i, start))]
+                receivers = [i for i in agents if cam_any[i] and (i == j or self.sources.receives(i, start))]
                 if not receivers:
                     continue
                 rec = torch.tensor(receivers, device=device)
@@ -152,23 +210,5 @@ class CooperativeDepth(torch.nn.Module):
                         )
                     )
         nearby = torch.where(nearby < big, nearby, none_bin)
-        return self._merge(own, nearby, messages)
-
-    def _receives(self, receiver: int, sample_start: int) -> bool:
-        """Whether ``receiver`` gets nearby depth (depth messages exist only in mode ``"all"``)."""
-        if self.mode != "all":
-            return False
-        return self.share_with == "all" or receiver == sample_start
-
-    def _merge(self, own: torch.Tensor, nearby: torch.Tensor, messages: list[list[Message]]) -> CooperativeDepthResult:
-        none_bin = torch.full_like(own, -1)
-        source = torch.zeros(own.shape, dtype=torch.int8, device=own.device)
-        if self.mode == "none":
-            return CooperativeDepthResult(bins=none_bin, source=source, target=own, messages=messages)
-        source[own >= 0] = SOURCE_OWN
-        if self.mode == "ego":
-            return CooperativeDepthResult(bins=own, source=source, target=own, messages=messages)
-        use_nearby = (own < 0) & (nearby >= 0)
-        source[use_nearby] = SOURCE_NEARBY
-        merged = torch.where(own >= 0, own, nearby)
-        return CooperativeDepthResult(bins=merged, source=source, target=merged, messages=messages)
+        bins, source, target = self.sources.merge(own, nearby)
+        return CooperativeDepthResult(bins=bins, source=source, target=target, messages=messages)
