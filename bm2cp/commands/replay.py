@@ -4,6 +4,7 @@ the receiver's gate and decoded; the ego detects at each 10 Hz tick with what ar
     bm2cp replay runs/bm2cp --split test                                  # fp32, unlimited, lossless: = eval
     bm2cp replay runs/bm2cp --codec int8 --rate-mbps 27 --latency-ms 5 --loss 0.01
     bm2cp replay runs/bm2cp --key-file fleet.key --save-predictions replay.npz
+    bm2cp replay runs/bm2cp --agents-as-processes --rate-mbps 27    # each collaborator its own process
 
 Writes the result (AP and communication, like ``bm2cp eval``, plus the wire summary: bytes on the wire,
 messages delivered / lost / late / dropped by reason, collaborators used, latency) to --out and one JSON line
@@ -44,6 +45,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--frames", type=positive_int, default=None, metavar="N", help="only the first N frames")
     parser.add_argument("--seed", type=int, default=0, help="seed of the links' loss and jitter")
     parser.add_argument("--device", default=None, help="auto, cpu, cuda, cuda:<i> (default: the config's)")
+    parser.add_argument("--agents-as-processes", action="store_true",
+                        help="run every collaborator in its own process, messages over ZeroMQ on 127.0.0.1")
+    parser.add_argument("--wait-s", type=number, default=30.0, metavar="S",
+                        help="with --agents-as-processes: real seconds to wait for a peer before counting it missing")
     parser.add_argument("--save-predictions", type=Path, default=None, metavar="FILE")
     parser.add_argument("--out", type=Path, default=None, metavar="RESULT", help="result file (.yaml / .json)")
     parser.add_argument("--log", type=Path, default=None, metavar="FILE", help="per-frame log (.jsonl)")
@@ -59,7 +64,8 @@ def run(args: argparse.Namespace) -> int:
         path=args.path, overrides=list(args.overrides), split=args.split, codec=args.codec,
         rate_mbps=args.rate_mbps, latency_ms=args.latency_ms, jitter_ms=args.jitter_ms, loss=args.loss,
         deadline_ms=args.deadline_ms, compute_ms=args.compute_ms, key_file=args.key_file, frames=args.frames,
-        seed=args.seed, device=args.device, save_predictions=args.save_predictions, out=args.out, log=args.log))
+        seed=args.seed, device=args.device, save_predictions=args.save_predictions, out=args.out, log=args.log,
+        agents_as_processes=args.agents_as_processes, wait_s=args.wait_s))
     print(report.table)
     print(json.dumps(report.wire, indent=None), file=sys.stderr)
     print(f"wrote {report.result_path} and {report.log_path}", file=sys.stderr)

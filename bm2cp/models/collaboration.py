@@ -80,8 +80,10 @@ class Collaboration(abc.ABC):
         """Raise ``ValueError`` when ``detector``'s encoders cannot collaborate this way."""
 
     @abc.abstractmethod
-    def transmit(self, detector: CollaborativeDetector, batch: Batch) -> Transmission:
-        """The agents' side: encode and choose what to send."""
+    def transmit(self, detector: CollaborativeDetector, batch: Batch, *,
+                 received_depth: list[list[Message]] | None = None) -> Transmission:
+        """The agents' side: encode and choose what to send (``received_depth``: depth messages from agents
+        outside ``batch``, see :class:`~bm2cp.models.parts.CameraEncoder`)."""
 
     @abc.abstractmethod
     def receive(self, detector: CollaborativeDetector, batch: Batch, sent: Transmission,
@@ -96,7 +98,7 @@ def _of_kind(messages: list[list[Message]], kinds: tuple[str, ...]) -> list[list
 class NoCollaboration(Collaboration):
     name = "no_fusion"
 
-    def transmit(self, detector: CollaborativeDetector, batch: Batch) -> Transmission:
+    def transmit(self, detector: CollaborativeDetector, batch: Batch, *, received_depth=None) -> Transmission:
         egos = sample_offsets(batch.record_len)
         feats, cam = detector.encode([batch.points[i] for i in egos], select_agents(batch, egos))
         return Transmission(messages=[[] for _ in range(batch.batch_size)], features=feats, camera=cam)
@@ -113,7 +115,7 @@ class EarlyFusion(Collaboration):
         if detector.lidar_encoder is None or detector.camera_encoder is not None:
             raise ValueError("early fusion exchanges LiDAR points: it needs a LiDAR encoder and no camera encoder")
 
-    def transmit(self, detector, batch) -> Transmission:
+    def transmit(self, detector, batch, *, received_depth=None) -> Transmission:
         return Transmission(messages=points_messages(batch.points, batch.record_len, batch.to_ego,
                                                      detector.lidar_encoder.grid))
 
@@ -128,8 +130,8 @@ class EarlyFusion(Collaboration):
 class LateFusion(Collaboration):
     name = "late"
 
-    def transmit(self, detector, batch) -> Transmission:
-        feats, cam = detector.encode(batch.points, batch)
+    def transmit(self, detector, batch, *, received_depth=None) -> Transmission:
+        feats, cam = detector.encode(batch.points, batch, received_depth=received_depth)
         feats = detector.ego_backbone(feats)  # every agent detects alone, as its own ego
         agent_head = detector.head(feats.bev, feats.grid)
         ego_rows = set(sample_offsets(batch.record_len))
@@ -169,8 +171,8 @@ class FeatureFusion(Collaboration):
         if detector.has_ego_backbone and self.communication.needs_confidence:
             raise ValueError("a communication that needs the head's confidence cannot precede the ego backbone")
 
-    def transmit(self, detector, batch) -> Transmission:
-        feats, cam = detector.encode(batch.points, batch)
+    def transmit(self, detector, batch, *, received_depth=None) -> Transmission:
+        feats, cam = detector.encode(batch.points, batch, received_depth=received_depth)
         agent_head, confidence = None, None
         if self.communication.needs_confidence:
             agent_head = detector.head(self._confidence_maps(feats.bev), feats.grid)

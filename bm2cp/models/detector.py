@@ -95,20 +95,27 @@ class CollaborativeDetector(nn.Module):
         return "lidar" if self.lidar_encoder is not None else "camera"
 
     def encode(
-        self, points: Sequence[torch.Tensor | None], batch: Batch | None
+        self, points: Sequence[torch.Tensor | None], batch: Batch | None, *,
+        received_depth: list[list[Message]] | None = None,
     ) -> tuple[AgentFeatures, CameraFeatures | None]:
-        """Encoders, modal fusion and backbone for each agent (own frames)."""
+        """Encoders, modal fusion and backbone for each agent (own frames); ``received_depth``: see
+        :class:`~bm2cp.models.parts.CameraEncoder`."""
         lidar = None if self.lidar_encoder is None else self.lidar_encoder(points)
-        camera = None if self.camera_encoder is None or batch is None else self.camera_encoder(batch)
+        camera = None
+        if self.camera_encoder is not None and batch is not None:
+            # Only encoders that lift with cooperative depth take received depth (agents run as processes).
+            camera = (self.camera_encoder(batch) if received_depth is None
+                      else self.camera_encoder(batch, received_depth=received_depth))
         if self.modal_fusion is not None:
             feats = self.modal_fusion(lidar, camera)
         else:
             feats = lidar if lidar is not None else camera
         return self.backbone(feats), camera
 
-    def transmit(self, batch: Batch) -> Transmission:
-        """The agents' side of the link: what each sample's agents send."""
-        return self.collaboration.transmit(self, batch)
+    def transmit(self, batch: Batch, *, received_depth: list[list[Message]] | None = None) -> Transmission:
+        """The agents' side of the link: what each sample's agents send (``received_depth``: see
+        :class:`~bm2cp.models.parts.CameraEncoder`)."""
+        return self.collaboration.transmit(self, batch, received_depth=received_depth)
 
     def receive(self, batch: Batch, sent: Transmission, messages: list[list[Message]] | None = None) -> ModelOutput:
         """The ego's side on the messages that arrived (default: every message of ``sent``)."""

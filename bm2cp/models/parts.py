@@ -23,13 +23,16 @@ from __future__ import annotations
 import abc
 import enum
 from dataclasses import dataclass, field
-from typing import Sequence
+from typing import TYPE_CHECKING, Sequence
 
 import torch
 from torch import nn
 
 from bm2cp.data.sample import Batch
 from bm2cp.geometry.grid import BEVGridSpec
+
+if TYPE_CHECKING:
+    from bm2cp.models.comm.message import Message
 from bm2cp.models.comm.message import Message
 
 
@@ -225,13 +228,15 @@ class CameraEncoder(nn.Module, abc.ABC):
     ``forward(batch)`` reads ``batch.cameras`` (and may read ``batch.points`` / ``batch.to_ego`` for LiDAR
     depth guidance). An agent with ``has_camera = False`` gets a zero map with ``valid = False``. Returns
     :class:`CameraFeatures` on :attr:`grid` (which must equal the LiDAR encoder's when both exist).
+    ``received_depth``: per sample, ``"depth"`` messages from agents outside the batch, addressed to its rows
+    (sample-local receiver indices), for an agent computed in its own process; None: none.
     """
 
     grid: BEVGridSpec
     out_channels: int
 
     @abc.abstractmethod
-    def forward(self, batch: Batch) -> CameraFeatures: ...
+    def forward(self, batch: Batch, *, received_depth: list[list[Message]] | None = None) -> CameraFeatures: ...
 
 
 class ModalFusion(nn.Module, abc.ABC):

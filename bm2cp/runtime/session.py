@@ -51,6 +51,8 @@ class ReplayRequest:
     save_predictions: Path | None = None
     out: Path | None = None
     log: Path | None = None
+    agents_as_processes: bool = False
+    wait_s: float = 30.0
 
 
 @dataclass
@@ -71,6 +73,8 @@ def _channel(req: ReplayRequest) -> ChannelSettings:
         raise ConfigError(f"--rate-mbps {req.rate_mbps}: must be > 0 (inf: unlimited)")
     if not 0 <= req.loss < 1:
         raise ConfigError(f"--loss {req.loss}: must be in [0, 1)")
+    if not (math.isfinite(req.wait_s) and req.wait_s > 0):
+        raise ConfigError(f"--wait-s {req.wait_s}: must be a finite number > 0")
     if req.frames is not None and req.frames < 1:
         raise ConfigError(f"--frames {req.frames}: must be >= 1")
     return ChannelSettings(rate_mbps=req.rate_mbps, latency_ms=req.latency_ms, jitter_ms=req.jitter_ms,
@@ -89,36 +93,74 @@ def _key(path: Path | None) -> bytes | None:
     return key
 
 
-def replay_checkpoint(req: ReplayRequest) -> ReplayReport:
-    """Run the replay of ``req`` (every input checked before any inference)."""
-    channel, key = _channel(req), _key(req.key_file)
-    weights, run_dir = resolve_checkpoint(req.path)
+@dataclass
+class Loaded:
+    """A checkpoint's model and the split's dataset, built as ``bm2cp eval`` builds them."""
+
+    cfg: Any
+    weights: Path
+    run_dir: Path | None
+    split: str
+    model: torch.nn.Module
+    dataset: Any
+    device: torch.device
+
+    def loader(self, indices: list[int]) -> DataLoader:
+        return DataLoader(torch.utils.data.Subset(self.dataset, indices), batch_size=1, shuffle=False,
+                          collate_fn=builders.build_collate(self.cfg), num_workers=self.cfg.data.num_workers)
+
+
+def resolve_replay(path: Path, overrides: list[str], *, split: str | None, device: str | None):
+    """(weights, run dir, config, split) of a replay request, checked before anything is built."""
+    weights, run_dir = resolve_checkpoint(path)
     metadata = read_model_metadata(weights)
-    cfg = evaluation_config(EvalRequest(path=req.path, overrides=req.overrides, device=req.device, batch_size=1),
+    cfg = evaluation_config(EvalRequest(path=path, overrides=overrides, device=device, batch_size=1),
                             metadata, str(weights))
-    split = req.split or cfg.data.test_split
-    out = req.out or default_result_path(weights, run_dir, f"{split}_replay-{req.codec}")
-    log_path = req.log or out.with_suffix(".frames.jsonl")
-    for path, what in ((out, "--out"), (log_path, "--log"), (req.save_predictions, "--save-predictions")):
-        if path is not None:
-            check_output_file(path, what)
+    return weights, run_dir, cfg, split or cfg.data.test_split
+
+
+def load_replay(weights: Path, run_dir: Path | None, cfg: Any, split: str) -> Loaded:
+    """Build the model (weights loaded, on the config's device) and the split's dataset."""
     device = resolve_device(cfg.run.device, env_dist_info())
     model = builders.build_model(cfg)
     load_model_weights(model, weights, model_name=cfg.model.name)
     model.to(device)
     dataset = builders.build_dataset(cfg, split, training=False, modalities=builders.model_modalities(model))
+    return Loaded(cfg=cfg, weights=weights, run_dir=run_dir, split=split, model=model, dataset=dataset,
+                  device=device)
+
+
+def replay_checkpoint(req: ReplayRequest) -> ReplayReport:
+    """Run the replay of ``req`` (every input checked before any inference)."""
+    channel, key = _channel(req), _key(req.key_file)
+    weights, run_dir, cfg, split = resolve_replay(req.path, req.overrides, split=req.split, device=req.device)
+    mode = "processes" if req.agents_as_processes else "replay"
+    out = req.out or default_result_path(weights, run_dir, f"{split}_{mode}-{req.codec}")
+    log_path = req.log or out.with_suffix(".frames.jsonl")
+    for path, what in ((out, "--out"), (log_path, "--log"), (req.save_predictions, "--save-predictions")):
+        if path is not None:
+            check_output_file(path, what)
+    loaded = load_replay(weights, run_dir, cfg, split)
+    model, device, dataset = loaded.model, loaded.device, loaded.dataset
     n = len(dataset) if req.frames is None else min(req.frames, len(dataset))
     if n == 0:
         raise ConfigError(f"{cfg.data.dataset_root}: split {split!r} has no frames to replay")
     indices = list(range(n))
-    loader = DataLoader(torch.utils.data.Subset(dataset, indices), batch_size=1, shuffle=False,
-                        collate_fn=builders.build_collate(cfg), num_workers=cfg.data.num_workers)
-    replayer = Replayer(model=model, codec=Codec(features=CODINGS_BY_NAME[req.codec]), channel=channel, key=key)
-    frames, logs = replayer.run((b.to(device) for b in loader), indices)
+    codec = Codec(features=CODINGS_BY_NAME[req.codec])
+    if req.agents_as_processes:
+        from bm2cp.runtime.fleet import FleetSpec, run_fleet
+
+        spec = FleetSpec(path=str(req.path), overrides=list(req.overrides), split=split, device=req.device,
+                         codec=req.codec, channel=channel, key=key, wait_s=req.wait_s)
+        frames, logs = run_fleet(spec, loaded, indices)
+    else:
+        replayer = Replayer(model=model, codec=codec, channel=channel, key=key)
+        frames, logs = replayer.run((b.to(device) for b in loaded.loader(indices)), indices)
 
     scores = score_frames(frames, cfg.eval)
     wire = summarise(logs)
     setting = {"checkpoint": str(weights), "model": cfg.model.name, "split": split,
+               "agents_as_processes": req.agents_as_processes,
                "collaboration": current_strategy(model), "codec": req.codec, "signed": key is not None,
                "channel": {k: (str(v) if isinstance(v, float) and not math.isfinite(v) else v)
                            for k, v in channel.__dict__.items()}}

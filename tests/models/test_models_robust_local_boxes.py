@@ -94,7 +94,7 @@ def test_bm2cp_detects_each_agent_alone_from_lidar_with_cluster_uncertainty(bm2c
                        2: [(10, 10, 3.0)]})
     seen = []
     real_camera = model.camera_encoder.forward
-    model.camera_encoder.forward = lambda b: seen.append((b.cameras, b.batch_size)) or real_camera(b)
+    model.camera_encoder.forward = lambda b, **kw: seen.append((b.cameras, b.batch_size)) or real_camera(b, **kw)
     try:
         local = detect_local(model, batch, config=LocalBoxesConfig(min_score=0.3))
         assert [None if d is None else len(d) for d in detect_local(model, batch)] == [2, 1, None]  # no min_score

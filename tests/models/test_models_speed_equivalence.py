@@ -83,10 +83,13 @@ def test_training_step_matches_reference(name):
         assert loss.terms[k] == pytest.approx(v, rel=1e-5, abs=1e-7), k
     assert grads.keys() == ref_grads.keys()
     # Relative to each gradient's largest entry, floored at 1e-3 of the model's largest: a softmax is invariant
-    # to the attention key bias, so that gradient is zero up to rounding noise (~1e-9) in both runs.
+    # to the attention key bias, so that gradient is zero up to rounding noise (~1e-9) in both runs. A conv
+    # weight's gradient is a float32 sum over ~4e4 positions, whose order the fused head convolutions change:
+    # the difference is rounding, measured at up to 6.1e-5 on an AMD EPYC (under 1e-5 on an Intel Xeon), hence
+    # 2e-4 (the loss terms above still agree to 1e-5).
     floor = 1e-3 * max(g.abs().max().item() for g in ref_grads.values())
     worst = {k: ((grads[k] - g).abs().max() / max(g.abs().max().item(), floor)).item() for k, g in ref_grads.items()}
-    assert max(worst.values()) < 1e-5, sorted(worst.items(), key=lambda kv: -kv[1])[:3]
+    assert max(worst.values()) < 2e-4, sorted(worst.items(), key=lambda kv: -kv[1])[:3]
 
 
 def test_head_branches_run_as_one_convolution(monkeypatch):

@@ -119,7 +119,12 @@ def test_model_forward_backward(agents):
     loss.total.backward()
     comm_grads = {n: p.grad for n, p in model.communication.named_parameters()}
     if agents > 1:  # the weights depend on keys and queries only through a softmax over two or more agents
-        assert all(g is not None and torch.isfinite(g).all() and g.abs().sum() > 0 for g in comm_grads.values())
+        # The key net's last bias b adds q^T W b to every agent's score alike, which the softmax cancels: its
+        # true gradient is 0 (float rounding leaves 0 or ~1e-9), so it is left out of the check.
+        shift_invariant = {"key_net.2.bias"}
+        assert isinstance(model.communication.key_net[-1], torch.nn.Linear) and len(model.communication.key_net) == 3
+        assert all(g is not None and torch.isfinite(g).all() and g.abs().sum() > 0
+                   for n, g in comm_grads.items() if n not in shift_invariant)
     handshake = [(kind, sender) for j in range(1, agents) for kind, sender in (("request", 0), ("match", j))]
     maps = [("bev", j) for j in range(1, agents)]  # training: every collaborator sends
     assert [(m.kind, m.sender) for m in out.messages[0]] == handshake + maps and out.messages[1] == []

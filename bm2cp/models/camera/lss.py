@@ -46,6 +46,7 @@ from bm2cp.models.camera.depth_bins import BinMode, DepthBins
 from bm2cp.models.camera.frustum import frustum_coverage, frustum_points
 from bm2cp.models.camera.image_encoder import ImageEncoder
 from bm2cp.models.camera.splat import cell_index, scatter_cells
+from bm2cp.models.comm.message import Message
 from bm2cp.models.depth.cooperative import CooperativeDepth, DepthSources
 from bm2cp.models.parts import BEVGridSpec, CameraEncoder, CameraFeatures
 
@@ -125,7 +126,26 @@ class LiftSplatEncoder(CameraEncoder):
             messages=[[] for _ in range(batch.batch_size)],
         )
 
-    def forward(self, batch: Batch) -> BM2CPCameraFeatures:
+    def depth_messages(self, batch: Batch, sender: int) -> list[list[Message]]:
+        """The depth messages batch row ``sender`` sends the other agents of its sample from its own LiDAR
+        alone (the other rows' cameras and poses are what they broadcast; their sensors are not read): the
+        messages of :meth:`forward` whose sender is that row."""
+        cams = batch.cameras
+        if cams is None or batch.points[sender] is None or not bool(batch.has_lidar[sender]):
+            return [[] for _ in range(batch.batch_size)]
+        valid = cams.valid & batch.has_camera.to(cams.valid.device)[:, None]
+        _, _, _, height, width = cams.images.shape
+        only = torch.zeros_like(batch.has_lidar)
+        only[sender] = True
+        coop = self.depth(
+            points=[p if a == sender else None for a, p in enumerate(batch.points)], has_lidar=only,
+            to_ego=batch.to_ego, record_len=batch.record_len, intrinsics=cams.intrinsics,
+            cam_to_lidar=cams.cam_to_lidar, cam_valid=valid, image_size=(height, width),
+            feature_size=self.encoder.feature_size(height, width), stride=self.encoder.stride,
+        )
+        return coop.messages
+
+    def forward(self, batch: Batch, *, received_depth: list[list[Message]] | None = None) -> BM2CPCameraFeatures:
         cams = batch.cameras
         if cams is None:
             return self._empty(batch)
@@ -143,7 +163,7 @@ class LiftSplatEncoder(CameraEncoder):
         coop = self.depth(
             points=batch.points, has_lidar=batch.has_lidar, to_ego=batch.to_ego, record_len=batch.record_len,
             intrinsics=cams.intrinsics, cam_to_lidar=cams.cam_to_lidar, cam_valid=valid,
-            image_size=(height, width), feature_size=(h, w), stride=stride,
+            image_size=(height, width), feature_size=(h, w), stride=stride, received=received_depth,
         )
         proj = coop.bins.reshape(a_tot * n_cam, h, w).index_select(0, sel)  # (M, h, w)
 

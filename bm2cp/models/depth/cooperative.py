@@ -151,11 +151,13 @@ class CooperativeDepth(torch.nn.Module):
         image_size: tuple[int, int],
         feature_size: tuple[int, int],
         stride: int,
+        received: Sequence[Sequence[Message]] | None = None,
     ) -> CooperativeDepthResult:
         """Args: ``points`` A_tot entries (N, >=3) own-frame or None; ``has_lidar`` (A_tot,); ``to_ego``
         (A_tot, 4, 4); ``record_len`` (B,); ``intrinsics`` (A_tot, N_cam, 3, 3) in resized-image pixels;
         ``cam_to_lidar`` (A_tot, N_cam, 4, 4); ``cam_valid`` (A_tot, N_cam) bool; sizes of the image (H, W) and of
-        the feature map (h, w); the encoder ``stride``."""
+        the feature map (h, w); the encoder ``stride``; ``received``: per sample, depth messages from agents
+        outside the batch (an agent run in its own process), merged like those of the batch's own agents."""
         a_tot, n_cam = cam_valid.shape
         h, w = feature_size
         device = intrinsics.device
@@ -209,6 +211,16 @@ class CooperativeDepth(torch.nn.Module):
                             transform=t_j_to_i[r].float(),
                         )
                     )
+        for start, msgs in zip(sample_offsets(record_len), received or ()):
+            for m in msgs:
+                i = start + m.receiver
+                if m.kind != "depth" or not (cam_any[i] and self.sources.receives(i, start)):
+                    continue
+                if tuple(m.shape) != (n_cam, h, w):
+                    raise ValueError(f"depth message of shape {tuple(m.shape)} for cameras of {(n_cam, h, w)}")
+                flat = nearby[i].reshape(-1)  # a view: updated in place
+                idx = m.indices.to(device)
+                flat[idx] = torch.minimum(flat[idx], m.values.to(device=device, dtype=torch.long))
         nearby = torch.where(nearby < big, nearby, none_bin)
         bins, source, target = self.sources.merge(own, nearby)
         return CooperativeDepthResult(bins=bins, source=source, target=target, messages=messages)
