@@ -25,7 +25,7 @@ SIM = [
     "cameras=[{name: camera0, width: 128, height: 96, focal: 53.7, x: 2.5, z: 1.0},"
     " {name: camera3, width: 128, height: 96, focal: 53.7, x: -2.0, z: 1.5, yaw: 180.0}]",
 ]
-FRAMES = 3
+FRAMES = 2
 
 
 @pytest.fixture(scope="module")

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# The 12-epoch lite trainings of the README's tables, in two lanes (one CPU thread each), resumable across
+# sessions on fresh machines:
+#   - restores the unfinished runs committed in experiments/progress/lite12/<method>/ (a run's newest complete
+#     checkpoint, its config and metrics) into RUNS_DIR, unless RUNS_DIR already has a newer checkpoint;
+#   - trains each lane's methods in turn with `bm2cp train ... --resume` (a finished run returns at once);
+#   - `experiments/lite_lanes.sh --save RUNS_DIR` copies every unfinished run's newest checkpoint back into
+#     experiments/progress/lite12/ (run it before a session ends, then commit).
+#
+#   experiments/lite_lanes.sh DATA_DIR RUNS_DIR "LANE1 METHODS" "LANE2 METHODS"
+#   e.g. experiments/lite_lanes.sh data/opv2v-lite runs/lite12 "bm2cp early concat" "where2comm max"
+#
+# The data is `bm2cp simulate --preset opv2v-lite --out DATA_DIR --scenarios train=12,validate=3,test=4
+# --frames 40 --seed 2023 --workers 2` (Embree's ray casting makes a re-simulation differ slightly between
+# machines; a resumed run continues on the re-simulated frames). Logs: RUNS_DIR/<method>.train.log and
+# RUNS_DIR/RUNS.md (start / end, commit, arguments).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+PROGRESS=experiments/progress/lite12
+BM2CP=${BM2CP:-.venv/bin/bm2cp}
+export OMP_NUM_THREADS=1 MKL_NUM_THREADS=1
+
+last_step() {  # newest complete step-N folder of a run, or nothing
+  ls -d "$1"/checkpoints/step-* 2>/dev/null | while read -r d; do
+    [ -f "$d/model.safetensors" ] && [ -f "$d/state.safetensors" ] && echo "$d"; done | sort | tail -1
+}
+
+if [ "${1:-}" = "--save" ]; then
+  RUNS=$2
+  for run in "$RUNS"/*/; do
+    m=$(basename "$run"); last=$(last_step "$run")
+    [ -n "$last" ] || continue
+    if grep -q "end $m rc 0" "$RUNS/RUNS.md" 2>/dev/null; then rm -rf "${PROGRESS:?}/$m"; continue; fi  # finished
+    rm -rf "${PROGRESS:?}/$m"; mkdir -p "$PROGRESS/$m/checkpoints"
+    cp -r "$last" "$PROGRESS/$m/checkpoints/"
+    cp "$run/config.yaml" "$run/metrics.jsonl" "$PROGRESS/$m/"
+    [ -f "$run/checkpoints/best.json" ] && cp "$run/checkpoints/best.json" "$PROGRESS/$m/checkpoints/"
+    echo "saved $m at $(basename "$last")"
+  done
+  exit 0
+fi
+
+DATA=$1
+RUNS=$2
+mkdir -p "$RUNS"
+for saved in "$PROGRESS"/*/; do
+  [ -d "$saved" ] || continue
+  m=$(basename "$saved"); have=$(last_step "$RUNS/$m"); got=$(last_step "$saved")
+  if [ -z "$have" ] || [ "$(basename "$got")" \> "$(basename "$have")" ]; then
+    mkdir -p "$RUNS/$m/checkpoints"
+    cp -r "$got" "$RUNS/$m/checkpoints/"
+    cp "$saved/config.yaml" "$saved/metrics.jsonl" "$RUNS/$m/"
+    [ -f "$saved/checkpoints/best.json" ] && cp "$saved/checkpoints/best.json" "$RUNS/$m/checkpoints/"
+    echo "restored $m at $(basename "$got")"
+  fi
+done
+
+lane() {
+  for m in $1; do
+    echo "$(date -u +%FT%TZ) start $m commit $(git rev-parse --short HEAD)" >> "$RUNS/RUNS.md"
+    $BM2CP train "lite-$m" "data.root=$DATA" data.num_workers=0 run.progress=false --out "$RUNS/$m" --resume \
+      >> "$RUNS/$m.train.log" 2>&1 && rc=0 || rc=$?
+    echo "$(date -u +%FT%TZ) end $m rc $rc" >> "$RUNS/RUNS.md"
+  done
+}
+lane "$3" &
+lane "${4:-}" &
+wait
