@@ -148,7 +148,8 @@ def replay_checkpoint(req: ReplayRequest) -> ReplayReport:
     indices = list(range(n))
     codec = Codec(features=CODINGS_BY_NAME[req.codec])
     if req.agents_as_processes:
-        from bm2cp.runtime.fleet import FleetSpec, run_fleet
+        from bm2cp.runtime.fleet import run_fleet
+        from bm2cp.runtime.fleet_spec import FleetSpec
 
         spec = FleetSpec(path=str(req.path), overrides=list(req.overrides), split=split, device=req.device,
                          codec=req.codec, channel=channel, key=key, wait_s=req.wait_s)
