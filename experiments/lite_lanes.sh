@@ -28,7 +28,7 @@ last_step() {  # newest complete step-N folder of a run, or nothing
 if [ "${1:-}" = "--save" ]; then
   RUNS=$2
   for run in "$RUNS"/*/; do
-    m=$(basename "$run"); last=$(last_step "$run")
+    m=$(basename "$run"); last=$(last_step "$run" || true)
     [ -n "$last" ] || continue
     if grep -q "end $m rc 0" "$RUNS/RUNS.md" 2>/dev/null; then rm -rf "${PROGRESS:?}/$m"; continue; fi  # finished
     rm -rf "${PROGRESS:?}/$m"; mkdir -p "$PROGRESS/$m/checkpoints"
@@ -45,7 +45,7 @@ RUNS=$2
 mkdir -p "$RUNS"
 for saved in "$PROGRESS"/*/; do
   [ -d "$saved" ] || continue
-  m=$(basename "$saved"); have=$(last_step "$RUNS/$m"); got=$(last_step "$saved")
+  m=$(basename "$saved"); have=$(last_step "$RUNS/$m" || true); got=$(last_step "$saved" || true)
   if [ -z "$have" ] || [ "$(basename "$got")" \> "$(basename "$have")" ]; then
     mkdir -p "$RUNS/$m/checkpoints"
     cp -r "$got" "$RUNS/$m/checkpoints/"
