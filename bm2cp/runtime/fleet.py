@@ -135,30 +135,29 @@ def _frames(spec, loaded, model, peer, procs, indices, on_frame):
             out, view = ego_output(model, batch, own, present, acc2.messages)
             det = model.postprocess(out, view)[0]
         compute_ms = (time.perf_counter() - start) * 1e3
-        results.append(_result(index, sample, det, batch, out.messages[0], own_sent, got1, got2))
-        logs.append(_log(index, sample, sensor_s, n, live, absent, acc1, acc2, got1, got2, own_sent, compute_ms))
+        dones = [d for got in (got1, got2) for d in got.done.values()]
+        results.append(_result(index, sample, det, batch, out.messages[0], own_sent, dones))
+        logs.append(_log(index, sample, sensor_s, n, live, absent, acc1, acc2, got2, dones, own_sent, compute_ms))
         if on_frame is not None:
             on_frame(k, procs)
     return results, logs
 
 
-def _result(index, sample, det, batch, received, own_sent, got1, got2) -> FrameResult:
+def _result(index, sample, det, batch, received, own_sent, dones) -> FrameResult:
     """The frame's result; its totals count every message any participant sent (as the evaluator does)."""
     r = frame_result(index, sample, det, batch.gt_boxes[0], received)
-    dones = [d for got in (got1, got2) for d in got.done.values()]
     return replace(r, num_elements=own_sent.elements + sum(d["elements"] for d in dones),
                    num_bytes=own_sent.evaluator_bytes + sum(d["evaluator_bytes"] for d in dones),
                    num_messages=own_sent.messages + sum(d["messages"] for d in dones))
 
 
-def _log(index, sample, sensor_s, n, live, absent, acc1, acc2, got1, got2, own_sent, compute_ms) -> FrameLog:
+def _log(index, sample, sensor_s, n, live, absent, acc1, acc2, got2, dones, own_sent, compute_ms) -> FrameLog:
     outcomes = Counter(acc1.outcomes) + Counter(acc2.outcomes)
     down = len(set(range(1, n)) - live)  # processes found dead before the tick: their messages are missing
     if down:
         outcomes["missing"] += down
     for done in got2.done.values():  # what the collaborators made of the depth sent to them
         outcomes.update({str(key): int(v) for key, v in done.get("depth_outcomes", {}).items()})
-    dones = [d for got in (got1, got2) for d in got.done.values()]
     ids = [int(a.agent_id) for a in sample.agents]
     return FrameLog(
         index=int(index), scenario=str(sample.scenario), timestamp=int(sample.timestamp), sensor_s=sensor_s,
