@@ -7,7 +7,9 @@
 ``data.root=...``); the split is the predictions files' (their metadata). The ``PRED.npz`` files are
 ``bm2cp eval --save-predictions`` outputs of the same split; their frames are matched to the dataset by frame id
 and their GT must equal the dataset's. The GT boxes seen by the ego and by a collaborator are also split by the
-relative yaw of the two agents. Prints one markdown table (recall in percent), with the GT counts as last row.
+relative yaw of the two agents. Prints a markdown table (recall in percent), with the GT counts as last row,
+then one of how tightly the detections that find each box (BEV IoU >= 0.1) localise it, per group
+(:mod:`bm2cp.eval.localization`).
 """
 
 from __future__ import annotations
@@ -23,6 +25,7 @@ from bm2cp.eval.scoring import frame_id
 from bm2cp.engine.experiment import load_experiment
 from bm2cp.errors import BM2CPError
 from bm2cp.eval.predictions import load_predictions
+from bm2cp.eval.localization import group_localization, localization_header, localization_rows
 from bm2cp.eval.visibility import box_visibility, group_recall, table_header, table_row, totals_row
 
 
@@ -79,6 +82,14 @@ def _main(argv: list[str] | None) -> int:
                          iou_threshold=args.iou, score_threshold=args.score, min_points=args.min_points)
         print(table_row(path.stem, r))
     print(totals_row(r))  # every file has the same GT (checked above)
+
+    print(f"\nLocalisation of each GT box's best-overlapping detection (score > {args.score}, BEV IoU >= 0.1); "
+          "offsets in the GT box frame\n")
+    print(localization_header())
+    for path, s in zip(paths, sets):
+        groups = group_localization(((f.pred_boxes, f.pred_scores, f.gt_boxes, visibility[f.frame_id])
+                                     for f in s.frames), score_threshold=args.score, min_points=args.min_points)
+        print("\n".join(localization_rows(path.stem, groups)))
     return 0
 
 
