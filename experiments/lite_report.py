@@ -19,7 +19,24 @@ from pathlib import Path
 
 import yaml
 
-METHODS = ("no_fusion", "late", "early", "max", "concat", "attention", "where2comm", "bm2cp")
+#: Table 1's order (the paper's rows, then this project's extra baselines before the attention-based ones).
+METHODS = ("no_fusion", "late", "early", "max", "concat", "when2com", "v2vnet", "disconet", "cobevt", "v2xvit",
+           "attention", "where2comm", "bm2cp")
+#: The paper's Table 1 on the real datasets (Comm = log2 L0, AP@0.5, AP@0.7; OPV2V then DAIR-V2X), printed beside
+#: ours and labelled as such: a different dataset, scale and schedule, so a reference for the ranking only.
+PAPER_TABLE1 = {
+    "no_fusion": ((0, 61.65, 43.26), (0, 52.75, 45.63)),
+    "late": ((18.43, 74.27, 57.45), (18.62, 53.88, 38.12)),
+    "when2com": ((20.17, 69.12, 53.76), (20.31, 51.88, 37.05)),
+    "v2vnet": ((22.56, 78.54, 59.42), (22.90, 58.80, 43.75)),
+    "disconet": ((21.61, 77.01, 58.50), (21.85, 55.17, 39.84)),
+    "cobevt": ((21.07, 81.37, 61.32), (21.31, 50.70, 39.39)),
+    "v2xvit": ((20.21, 80.92, 61.23), (20.45, 56.75, 39.90)),
+    "where2comm": ((15.64, 79.67, 60.15), (16.54, 60.85, 46.48)),
+    "bm2cp": ((11.13, 83.72, 63.17), (11.01, 64.03, 48.99)),
+}
+AGENTS = ("1", "2", "3", "4", "5")
+CAMERAS = ("1", "2", "3", "4")
 SENSOR_ROWS = ("both,nearby=both", "camera,nearby=lidar", "camera,nearby=both", "lidar,nearby=lidar",
                "lidar,nearby=both", "both,nearby=camera", "both,nearby=lidar")
 NOISE = ("0.2", "0.4", "0.6")
@@ -82,11 +99,16 @@ def main(argv: list[str]) -> int:
     w2c_rows, w2c = sweep(res, "where2comm_sweep")
     b2c_rows, _ = sweep(res, "bm2cp_sweep")
 
-    print("## Methods (test split)\n\n" + HEAD.format("method"))
+    print("## Methods (test split)\n\nThe last columns are the paper's Table 1 on the real OPV2V and DAIR-V2X "
+          "(Comm / AP@0.5 / AP@0.7), not measured here.\n")
+    print(HEAD.format("method").replace("KiB / frame |", "KiB / frame | paper OPV2V | paper DAIR-V2X |", 1)
+          .replace("|---|---|---|---|---|---|---|", "|---|---|---|---|---|---|---|---|---|", 1))
     for m in METHODS:
         r = res.get(f"{m}.yaml")
         if r is not None:
-            print(row(m + (" (threshold of training)" if m == "where2comm" else ""), r))
+            paper = PAPER_TABLE1.get(m)
+            extra = " - | - |" if paper is None else "".join(f" {c:g} / {a:.2f} / {b:.2f} |" for c, a, b in paper)
+            print(row(m + (" (threshold of training)" if m == "where2comm" else ""), r, extra))
         if m == "where2comm" and w2c is not None:
             r = res.get(f"where2comm_sweep/test-{w2c}.yaml")
             if r is not None:
@@ -107,6 +129,12 @@ def main(argv: list[str]) -> int:
         r = res.get("bm2cp.yaml" if s == "both,nearby=both" else f"table2/ego={s}.yaml")
         if r is not None:
             print(row(s.replace(",nearby=", " / "), r))
+
+    for title, folder, values in (("Number of agents (BM2CP, `--max-agents N`)", "agents", AGENTS),
+                                  ("Number of ego cameras (BM2CP, `--max-cameras N`)", "cameras", CAMERAS)):
+        rows = [row(v, r) for v in values if (r := res.get(f"{folder}/{v}.yaml")) is not None]
+        if rows:
+            print(f"\n## {title}\n\n" + HEAD.format(folder) + "\n" + "\n".join(rows))
 
     print("\n## Cooperative depth switched at evaluation time\n\n" + HEAD.format("depth_mode"))
     for mode, rel in (("all (as trained)", "bm2cp.yaml"), ("ego", "depth_eval/ego.yaml"),

@@ -28,15 +28,19 @@ from bm2cp.output_paths import check_output_folder
 
 PRETRAINED = Path(__file__).resolve().parent.parent / "pretrained"
 
+#: The packaged methods the demo evaluates by default: the single-agent baseline (and late fusion of its boxes),
+#: dense attention, Where2comm and BM2CP, the paper's main comparison.
+DEFAULT_PRETRAINED = "no_fusion,attention,where2comm,bm2cp"
+
 NAME = "demo"
 HELP = "simulate a small dataset, check it, train and evaluate methods, write a report (the default job)"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", type=Path, default=Path("runs/demo"), help="output folder (default runs/demo)")
-    parser.add_argument("--pretrained", default="no_fusion,bm2cp",
-                        help="comma-separated methods whose packaged lite weights are evaluated "
-                        "(default no_fusion,bm2cp; empty: none)")
+    parser.add_argument("--pretrained", default=DEFAULT_PRETRAINED,
+                        help="comma-separated methods whose packaged lite weights are evaluated; with no_fusion, "
+                        f"late fusion of its boxes too (default {DEFAULT_PRETRAINED}; empty: none)")
     parser.add_argument("--methods", default="no_fusion,bm2cp",
                         help="comma-separated methods to train from scratch and evaluate (default no_fusion,bm2cp; "
                         "empty: none)")
@@ -105,6 +109,12 @@ def run(args: argparse.Namespace) -> int:
         _step(f"eval packaged {method}", ["eval", str(PRETRAINED / f"lite-{method}.safetensors"),
                                           f"data.root={data.resolve()}", "--split", "test", "--out", str(result)])
         rows.append((f"{method} (packaged weights)", read_yaml_mapping(result)))
+        if method == "no_fusion":  # late fusion needs no weights of its own: the single-agent boxes are sent
+            result = out / "results" / "pretrained-late.yaml"
+            _step("eval packaged no_fusion as late fusion",
+                  ["eval", str(PRETRAINED / "lite-no_fusion.safetensors"), f"data.root={data.resolve()}",
+                   "--split", "test", "--fusion", "late", "--out", str(result)])
+            rows.append(("late (packaged no_fusion weights, boxes sent)", read_yaml_mapping(result)))
     for method in methods:
         run_dir = out / "runs" / method
         packaged = PRETRAINED / f"lite-{method}.safetensors"
