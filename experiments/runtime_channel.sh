@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The V2X runtime's measurements (bm2cp replay) for trained runs of BM2CP, Where2comm and attention:
 #   - fp32 / fp16 / int8 on a perfect channel (AP and bytes on the wire; fp32 must equal `bm2cp eval`);
-#   - 2, 3 and 5 agents at 10 Hz on a 27 Mbps channel (messages in time, collaborators used, AP).
+#   - 2, 3 and 5 agents at 10 Hz on a 27 Mbps channel (messages in time, collaborators used, AP), and 5 agents
+#     with int8 values.
 #
 #   experiments/runtime_channel.sh RUNS_DIR DATA_DIR [FRAMES]
 #
@@ -27,5 +28,8 @@ for m in bm2cp where2comm attention; do
     [ -f "$out" ] || $BM2CP replay "$RUNS/$m" "data.root=$DATA" "data.cooperative.max_agents=$n" --frames "$FRAMES" \
       --rate-mbps 27 --out "$out" > /dev/null
   done
+  out="$R/$m-27mbps-int8.yaml"
+  [ -f "$out" ] || $BM2CP replay "$RUNS/$m" "data.root=$DATA" --frames "$FRAMES" --rate-mbps 27 --codec int8 \
+    --out "$out" > /dev/null
 done
 echo "results in $R"
