@@ -1,0 +1,31 @@
+checkpoint: /work/runs/lite12/attention/checkpoints/step-00002880/model.safetensors
+model: attention
+split: test
+agents_as_processes: false
+collaboration: features/AttentionFusion
+codec: fp32
+signed: false
+channel: {rate_mbps: 27.0, latency_ms: 0.0, jitter_ms: 0.0, loss: 0.0, mtu: 1500, rate_hz: 10.0, deadline_ms: 100.0, compute_ms: 0.0,
+  seed: 0}
+iou_thresholds: [0.3, 0.5, 0.7]
+ap: {'0.3': 0.9245967722510149, '0.5': 0.8169123324999479, '0.7': 0.3659238465935589}
+recall: {'0.3': 0.9322533136966127, '0.5': 0.8497790868924889, '0.7': 0.4889543446244477}
+true_positives: {'0.3': 633, '0.5': 577, '0.7': 332}
+sort_order: global
+num_frames: 40
+num_gt: 679
+num_detections: 707
+communication: {frames: 40, mean_elements: 0.0, mean_bytes: 0.0, log2_volume: 0.0, mean_nonzero: 0.0, log2_l0: 0.0, mean_value_elements: 0.0,
+  log2_value_elements: 0.0}
+wire:
+  frames: 40
+  messages: 80
+  outcomes: {late: 80}
+  delivered_fraction: 0.0
+  collaborators_used_fraction: 0.0
+  mean_bytes_on_wire: 6291768.0
+  mean_evaluator_bytes: 6291456.0
+  latency_ms_median: 244.41199999999998
+  latency_ms_p99: 323.84355
+  compute_ms_median: 244.41199999999998
+  wire_ms_median: 0.0

@@ -1,0 +1,31 @@
+checkpoint: /work/runs/lite12/attention/checkpoints/step-00002880/model.safetensors
+model: attention
+split: test
+agents_as_processes: false
+collaboration: features/AttentionFusion
+codec: int8
+signed: false
+channel: {rate_mbps: inf, latency_ms: 0.0, jitter_ms: 0.0, loss: 0.0, mtu: 1500, rate_hz: 10.0, deadline_ms: 100.0, compute_ms: 0.0,
+  seed: 0}
+iou_thresholds: [0.3, 0.5, 0.7]
+ap: {'0.3': 0.9562952088776111, '0.5': 0.8358198376628856, '0.7': 0.38273781051882505}
+recall: {'0.3': 0.9661764705882353, '0.5': 0.8779411764705882, '0.7': 0.5235294117647059}
+true_positives: {'0.3': 657, '0.5': 597, '0.7': 356}
+sort_order: global
+num_frames: 40
+num_gt: 680
+num_detections: 697
+communication: {frames: 40, mean_elements: 2359296.0, mean_bytes: 9437184.0, log2_volume: 21.169925001442312, mean_nonzero: 1543746.475,
+  log2_l0: 20.558004411766703, mean_value_elements: 2359296.0, log2_value_elements: 21.169925001442312}
+wire:
+  frames: 40
+  messages: 120
+  outcomes: {delivered: 120}
+  delivered_fraction: 1.0
+  collaborators_used_fraction: 1.0
+  mean_bytes_on_wire: 2360916.0
+  mean_evaluator_bytes: 9437184.0
+  latency_ms_median: 341.96349999999995
+  latency_ms_p99: 443.37962999999996
+  compute_ms_median: 341.96349999999995
+  wire_ms_median: 0.0

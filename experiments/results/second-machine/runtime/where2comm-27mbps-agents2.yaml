@@ -1,0 +1,31 @@
+checkpoint: /work/runs/lite12/where2comm/checkpoints/step-00002880/model.safetensors
+model: where2comm
+split: test
+agents_as_processes: false
+collaboration: features/AttentionFusion
+codec: fp32
+signed: false
+channel: {rate_mbps: 27.0, latency_ms: 0.0, jitter_ms: 0.0, loss: 0.0, mtu: 1500, rate_hz: 10.0, deadline_ms: 100.0, compute_ms: 0.0,
+  seed: 0}
+iou_thresholds: [0.3, 0.5, 0.7]
+ap: {'0.3': 0.9350960661441479, '0.5': 0.8647054551968245, '0.7': 0.40302177646505283}
+recall: {'0.3': 0.9430284857571214, '0.5': 0.8860569715142429, '0.7': 0.4992503748125937}
+true_positives: {'0.3': 629, '0.5': 591, '0.7': 333}
+sort_order: global
+num_frames: 40
+num_gt: 667
+num_detections: 684
+communication: {frames: 40, mean_elements: 0.0, mean_bytes: 0.0, log2_volume: 0.0, mean_nonzero: 0.0, log2_l0: 0.0, mean_value_elements: 0.0,
+  log2_value_elements: 0.0}
+wire:
+  frames: 40
+  messages: 40
+  outcomes: {late: 40}
+  delivered_fraction: 0.0
+  collaborators_used_fraction: 0.0
+  mean_bytes_on_wire: 2231872.8
+  mean_evaluator_bytes: 2277157.4
+  latency_ms_median: 396.75149999999996
+  latency_ms_p99: 571.67606
+  compute_ms_median: 396.75149999999996
+  wire_ms_median: 0.0
