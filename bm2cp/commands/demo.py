@@ -11,9 +11,11 @@ Steps (each one a `bm2cp` subcommand, so every step can also be run by hand):
      (``model.init_from``); ``--from-scratch`` starts every method from random weights;
   6. OUT/report.md: one table of all of it.
 
-The default sizes finish in a few minutes on 2 CPU cores. Fine-tuning for two epochs on a few dozen new frames
-adapts the packaged weights to the new scenes; from scratch, the same schedule leaves AP near 0 (it shows the
-training loop working end to end; use `--epochs`, `--scenarios` and `--frames` to train for real).
+The default sizes finish in about 5 minutes on 2 CPU cores. The packaged rows are the comparison of methods.
+The fine-tuned rows show the training loop working end to end from trained weights: two epochs on 24 new
+frames move the weights a little; in the run of 2026-12-17 they cost a few AP points on the small test split
+(bm2cp 80.45 -> 75.00 AP@0.5). From scratch the same schedule leaves AP near 0; use `--epochs`,
+`--scenarios` and `--frames` to train for real.
 """
 
 from __future__ import annotations
