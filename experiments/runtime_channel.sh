@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The V2X runtime's measurements (bm2cp replay) for trained runs of BM2CP, Where2comm and attention:
 #   - fp32 / fp16 / int8 on a perfect channel (AP and bytes on the wire; fp32 must equal `bm2cp eval`);
-#   - 2, 3 and 5 agents at 10 Hz on a 27 Mbps channel (messages in time, collaborators used, AP), and 5 agents
-#     with int8 values.
+#   - 2, 3 and 5 agents at most at 10 Hz on a 27 Mbps channel (messages in time, collaborators used, AP), and
+#     every agent with int8 values.
 #
 #   experiments/runtime_channel.sh RUNS_DIR DATA_DIR [FRAMES]
 #

@@ -5,7 +5,8 @@
 Reads ``<method>-{fp32,fp16,int8}.yaml``, ``<method>-27mbps-agents{2,3,5}.yaml`` and ``<method>-27mbps-int8.yaml``
 (default methods: attention, where2comm, bm2cp) and prints one markdown row per file found: AP in percent,
 the mean bytes on the wire per frame, the share of messages that arrived by the deadline and the share of
-collaborators whose messages all arrived (those the ego fused).
+collaborators whose messages all arrived (those the ego fused). "All agents" is `max_agents` 5, i.e. every
+agent of the frame.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ import yaml
 
 SETTINGS = (("fp32", "fp32, perfect channel"), ("fp16", "fp16, perfect channel"), ("int8", "int8, perfect channel"),
             ("27mbps-agents2", "fp32, 27 Mbps, 2 agents"), ("27mbps-agents3", "fp32, 27 Mbps, 3 agents"),
-            ("27mbps-agents5", "fp32, 27 Mbps, 5 agents"), ("27mbps-int8", "int8, 27 Mbps, 5 agents"))
+            ("27mbps-agents5", "fp32, 27 Mbps, all agents"), ("27mbps-int8", "int8, 27 Mbps, all agents"))
 
 
 def main(argv: list[str]) -> int:
