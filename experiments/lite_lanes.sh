@@ -55,11 +55,17 @@ for saved in "$PROGRESS"/*/; do
   fi
 done
 
+# DiscoNet's frozen teacher: the packaged 12-epoch early-fusion weights (the early run of these lanes, so a
+# resumed student distils from the same teacher on a fresh machine).
+TEACHER=bm2cp/pretrained/lite-early.safetensors
+
 lane() {
   for m in $1; do
-    echo "$(date -u +%FT%TZ) start $m commit $(git rev-parse --short HEAD)" >> "$RUNS/RUNS.md"
-    $BM2CP train "lite-$m" "data.root=$DATA" data.num_workers=0 run.progress=false --out "$RUNS/$m" --resume \
-      >> "$RUNS/$m.train.log" 2>&1 && rc=0 || rc=$?
+    extra=()
+    [ "$m" = disconet ] && extra=("model.params.distill.teacher=$TEACHER")
+    echo "$(date -u +%FT%TZ) start $m commit $(git rev-parse --short HEAD) ${extra[*]}" >> "$RUNS/RUNS.md"
+    $BM2CP train "lite-$m" "data.root=$DATA" data.num_workers=0 run.progress=false "${extra[@]}" --out "$RUNS/$m" \
+      --resume >> "$RUNS/$m.train.log" 2>&1 && rc=0 || rc=$?
     echo "$(date -u +%FT%TZ) end $m rc $rc" >> "$RUNS/RUNS.md"
   done
 }
