@@ -61,7 +61,7 @@ def test_paths_defaults_and_relative_rules(tmp_path, monkeypatch):
     assert str(load_experiment(tmp_path / "cfgs" / "plain.yaml").data.dataset_root) == "data/opv2v-lite"
 
 
-@pytest.mark.parametrize("name", ["lite-bm2cp", "full-bm2cp-opv2v", "full-bm2cp-dair"])
+@pytest.mark.parametrize("name", ["lite-bm2cp", "lite-bm2cp-dair", "full-bm2cp-opv2v", "full-bm2cp-dair"])
 def test_packaged_configs_load(name):
     from bm2cp.commands.train import packaged_configs, resolve_config
 
@@ -69,3 +69,20 @@ def test_packaged_configs_load(name):
         pytest.skip("packaged experiment configs not written yet")
     cfg = load_experiment(resolve_config(name))
     assert cfg.model.name and not cfg.data.root
+
+
+def test_every_lite_experiment_has_a_dair_lite_twin():
+    """Table 1 on both lite datasets: lite-<m> (opv2v-lite) and lite-<m>-dair differ only in their data settings."""
+    from bm2cp.commands.train import packaged_configs, resolve_config
+
+    names = set(packaged_configs())
+    lite = sorted(n for n in names if n.startswith("lite-") and not n.endswith("-dair"))
+    assert len(lite) >= 13
+    for name in lite:
+        assert f"{name}-dair" in names, f"{name} has no dair-lite twin"
+        a, b = load_experiment(resolve_config(name)), load_experiment(resolve_config(f"{name}-dair"))
+        assert a.model.name == b.model.name and a.optim == b.optim
+        assert b.data.name == "dair-lite" and b.data.cooperative.max_agents == 2
+        assert b.model.params["head"]["anchor_size"] == [4.5, 2.0, 1.56]
+        assert {k: v for k, v in b.model.params.items() if k not in ("head", "distill")} == \
+            {k: v for k, v in a.model.params.items() if k not in ("head", "distill")}
