@@ -2,7 +2,8 @@
 # Reproduces the lite tables of the README on one code base: simulate the synthetic opv2v-lite data, train every
 # method with the packaged lite schedule (12 epochs, warm-up + cosine) on one CPU thread each (two lanes in
 # parallel on a 2-core machine), evaluate on the test split, then
-#   - Table 1: every method (late fusion = the no_fusion detector with boxes sent, `--fusion late`);
+#   - Table 1: every method (late fusion = the no_fusion detector with boxes sent, `--fusion late`), on
+#     opv2v-lite and on dair-lite (DAIR=DIR, default beside DATA_DIR; the lite-<m>-dair experiments);
 #   - Table 2: BM2CP's 7 missing-sensor rows, trained without and with sensor drop-out (data.sensor_dropout);
 #   - Table 3 a/b/c: the six ablation variants and BM2CP itself, trained at a common 6-epoch schedule;
 #   - Table 4: number of agents 1-5 and of cameras 1-4 (BM2CP);
@@ -64,6 +65,26 @@ lane bm2cp no_fusion early disconet concat when2com v2vnet &
 lane attention where2comm max bm2cp_dropout cobevt v2xvit &
 wait
 ablations
+
+# Table 1 on dair-lite (one vehicle + one roadside unit): every method's lite-<m>-dair twin, runs in RUNS/dair/,
+# results in RESULTS/dair/ (`lite_report.py RUNS/results/dair` prints its table).
+DAIR=${DAIR:-$(dirname "$DATA")/dair-lite}
+mkdir -p "$RUNS/dair" "$R/dair"
+$BM2CP simulate --preset dair-lite --out "$DAIR" --scenarios train=12,validate=3,test=4 --frames 40 --seed 2023 \
+  --workers 2
+dair_lane() {
+  for m in "$@"; do
+    extra=()
+    [ "$m" = disconet ] && extra=("model.params.distill.teacher=$RUNS/dair/early")  # early trains first, same lane
+    DATA=$DAIR train "$m-dair" "dair/$m" ${extra[@]+"${extra[@]}"}
+    evaluate "dair/$m"
+  done
+}
+dair_lane no_fusion early disconet concat when2com v2vnet bm2cp &
+dair_lane attention where2comm max cobevt v2xvit &
+wait
+[ -f "$R/dair/late.yaml" ] || $BM2CP eval "$RUNS/dair/no_fusion" --split test --fusion late \
+  --save-predictions "$R/dair/late.npz" --out "$R/dair/late.yaml" > /dev/null
 [ -f "$R/late.yaml" ] || $BM2CP eval "$RUNS/no_fusion" --split test --fusion late --save-predictions "$R/late.npz" \
   --out "$R/late.yaml" > /dev/null
 

@@ -9,6 +9,8 @@
 #
 #   experiments/lite_lanes.sh DATA_DIR RUNS_DIR "LANE1 METHODS" "LANE2 METHODS"
 #   e.g. experiments/lite_lanes.sh data/opv2v-lite runs/lite12 "bm2cp early concat" "where2comm max"
+#   dair-lite: experiments/lite_lanes.sh data/dair-lite runs/dair12 "early-dair disconet-dair" "bm2cp-dair"
+#   (a METHOD trains the packaged experiment lite-METHOD into RUNS_DIR/METHOD)
 #
 # The data is `bm2cp simulate --preset opv2v-lite --out DATA_DIR --scenarios train=12,validate=3,test=4
 # --frames 40 --seed 2023 --workers 2` (Embree's ray casting makes a re-simulation differ slightly between
@@ -63,6 +65,7 @@ lane() {
   for m in $1; do
     extra=()
     [ "$m" = disconet ] && extra=("model.params.distill.teacher=$TEACHER")
+    [ "$m" = disconet-dair ] && extra=("model.params.distill.teacher=$RUNS/early-dair")  # same lane, after it
     echo "$(date -u +%FT%TZ) start $m commit $(git rev-parse --short HEAD) ${extra[*]}" >> "$RUNS/RUNS.md"
     $BM2CP train "lite-$m" "data.root=$DATA" data.num_workers=0 run.progress=false "${extra[@]}" --out "$RUNS/$m" \
       --resume >> "$RUNS/$m.train.log" 2>&1 && rc=0 || rc=$?
