@@ -97,7 +97,7 @@ def main(argv: list[str]) -> int:
         return 2
     res = Results(Path(argv[0]))
     w2c_rows, w2c = sweep(res, "where2comm_sweep")
-    b2c_rows, _ = sweep(res, "bm2cp_sweep")
+    b2c_rows, b2c = sweep(res, "bm2cp_sweep")
 
     print("## Methods (test split)\n\nThe last columns are the paper's Table 1 on the real OPV2V and DAIR-V2X "
           "(Comm / AP@0.5 / AP@0.7), not measured here.\n")
@@ -112,9 +112,14 @@ def main(argv: list[str]) -> int:
         if m == "where2comm" and w2c is not None:
             r = res.get(f"where2comm_sweep/test-{w2c}.yaml")
             if r is not None:
-                print(row(f"where2comm, threshold {w2c} (chosen on validation)", r))
+                print(row(f"where2comm, threshold {w2c} (chosen on validation)", r, " - | - |"))
+        if m == "bm2cp" and b2c is not None:
+            r = res.get(f"bm2cp_sweep/test-{b2c}.yaml")
+            if r is not None:
+                print(row(f"bm2cp, hybrid threshold {b2c} (chosen on validation)", r, " - | - |"))
         if m == "bm2cp" and (res.root / "bm2cp_sendall.yaml").is_file():
-            print(row("bm2cp, every cell sent (all preference thresholds 0)", res.get("bm2cp_sendall.yaml")))
+            print(row("bm2cp, every cell sent (all preference thresholds 0)", res.get("bm2cp_sendall.yaml"),
+                      " - | - |"))
 
     for title, rows in (("Where2comm threshold sweep", w2c_rows),
                         ("BM2CP hybrid-cell threshold sweep (`model.params.preference.hybrid_threshold`)", b2c_rows)):
