@@ -135,8 +135,10 @@ def main(argv: list[str]) -> int:
         if r is not None:
             print(row(s.replace(",nearby=", " / "), r))
 
-    for title, folder, values in (("Number of agents (BM2CP, `--max-agents N`)", "agents", AGENTS),
-                                  ("Number of ego cameras (BM2CP, `--max-cameras N`)", "cameras", CAMERAS)):
+    for title, folder, values in (
+            ("Number of agents (BM2CP, `--max-agents N`: the ego and its N - 1 nearest; test frames have 2 or 4)",
+             "agents", AGENTS),
+            ("Number of cameras per agent (BM2CP, `--max-cameras N`: each agent's first N)", "cameras", CAMERAS)):
         rows = [row(v, r) for v in values if (r := res.get(f"{folder}/{v}.yaml")) is not None]
         if rows:
             print(f"\n## {title}\n\n" + HEAD.format(folder) + "\n" + "\n".join(rows))
