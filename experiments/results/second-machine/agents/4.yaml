@@ -1,0 +1,24 @@
+checkpoint: /work/runs/lite12/bm2cp/checkpoints/step-00002880/model.safetensors
+model: bm2cp
+checkpoint_epoch: 12
+checkpoint_step: 2880
+dataset: /work/data/opv2v-lite
+split: test
+collaboration: features/AttentionFusion
+noise_xy_std: 0.0
+noise_yaw_std_deg: 0.0
+sensors: ego=both,nearby=both
+max_agents: 4
+max_cameras: null
+comm_range: 70.0
+pose_correction: false
+iou_thresholds: [0.3, 0.5, 0.7]
+ap: {'0.3': 0.8911454658992404, '0.5': 0.7927984696959312, '0.7': 0.3886637174243698}
+recall: {'0.3': 0.9247877072381723, '0.5': 0.8402749696724626, '0.7': 0.5066720582288718}
+true_positives: {'0.3': 2287, '0.5': 2078, '0.7': 1253}
+sort_order: global
+num_frames: 160
+num_gt: 2473
+num_detections: 2819
+communication: {frames: 160, mean_elements: 201360.0375, mean_bytes: 816360.8875, log2_volume: 17.619417864726625, mean_nonzero: 103761.625,
+  log2_l0: 16.66291345321273, mean_value_elements: 193638.0, log2_value_elements: 17.563002572875554}
