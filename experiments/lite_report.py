@@ -6,7 +6,7 @@ Reads (each optional; a missing file is left out of its table and listed at the 
 ``<m>.yaml`` for every method and ``late.yaml``; ``bm2cp_sendall.yaml``; ``where2comm_sweep/`` and ``bm2cp_sweep/`` (``validate-<v>.yaml``,
 ``test-<v>.yaml``, ``chosen.yaml``); ``table2/ego=<s>,nearby=<s>.yaml``; ``depth_eval/<mode>.yaml``;
 ``noise/<m>-<std>.yaml``, ``noise/where2comm-<threshold>-<std>.yaml``; ``robust/<m>-<std>.yaml`` and
-``robust/bm2cp-all-<std>.yaml`` (``--pose-correction`` runs). AP is in percent; "log2 L0" is the paper's Comm (Sec. 4.1:
+``robust/bm2cp-all-<std>.yaml`` (``--pose-correction`` runs); ``agents/<n>.yaml`` and ``cameras/<n>.yaml``. AP is in percent; "log2 L0" is the paper's Comm (Sec. 4.1:
 log2 of the non-zero feature values a frame's collaborators send to the ego, ``communication.log2_l0``);
 "log2 values" counts every sent feature value, zeros included (``log2_value_elements``); KiB counts everything
 sent to the ego. Results without an L0 count (written before it existed) show "n/a" there.
@@ -19,7 +19,8 @@ from pathlib import Path
 
 import yaml
 
-#: Table 1's order (the paper's rows, then this project's extra baselines before the attention-based ones).
+#: Table 1's rows: the paper's order (no fusion, late, When2com ... Where2comm, BM2CP), with this project's extra
+#: baselines early / max / concat after late fusion and attention before Where2comm.
 METHODS = ("no_fusion", "late", "early", "max", "concat", "when2com", "v2vnet", "disconet", "cobevt", "v2xvit",
            "attention", "where2comm", "bm2cp")
 #: The paper's Table 1 on the real datasets (Comm = log2 L0, AP@0.5, AP@0.7; OPV2V then DAIR-V2X), printed beside
