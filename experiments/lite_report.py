@@ -2,14 +2,15 @@
 
     .venv/bin/python experiments/lite_report.py runs/lite/results > report.md
 
-Reads (each optional; a missing file is left out of its table and listed at the end):
-``<m>.yaml`` for every method and ``late.yaml``; ``bm2cp_sendall.yaml``; ``where2comm_sweep/`` and ``bm2cp_sweep/`` (``validate-<v>.yaml``,
-``test-<v>.yaml``, ``chosen.yaml``); ``table2/ego=<s>,nearby=<s>.yaml``; ``depth_eval/<mode>.yaml``;
-``noise/<m>-<std>.yaml``, ``noise/where2comm-<threshold>-<std>.yaml``; ``robust/<m>-<std>.yaml`` and
-``robust/bm2cp-all-<std>.yaml`` (``--pose-correction`` runs); ``agents/<n>.yaml`` and ``cameras/<n>.yaml``. AP is in percent; "log2 L0" is the paper's Comm (Sec. 4.1:
-log2 of the non-zero feature values a frame's collaborators send to the ego, ``communication.log2_l0``);
-"log2 values" counts every sent feature value, zeros included (``log2_value_elements``); KiB counts everything
-sent to the ego. Results without an L0 count (written before it existed) show "n/a" there.
+Reads (each optional; a missing file is left out of its table and listed at the end): ``<m>.yaml`` for every
+method and ``late.yaml``; ``bm2cp_sendall.yaml``; ``where2comm_sweep/`` and ``bm2cp_sweep/``
+(``validate-<v>.yaml``, ``test-<v>.yaml``, ``chosen.yaml``); ``table2/ego=<s>,nearby=<s>.yaml``;
+``agents/<n>.yaml``; ``cameras/<n>.yaml``; ``depth_eval/<mode>.yaml``; ``noise/<m>-<std>.yaml``,
+``noise/where2comm-<threshold>-<std>.yaml``; ``robust/<m>-<std>.yaml`` and ``robust/bm2cp-all-<std>.yaml``
+(``--pose-correction`` runs). AP is in percent; "log2 L0" is the paper's Comm (Sec. 4.1: log2 of the non-zero
+feature values a frame's collaborators send to the ego, ``communication.log2_l0``); "log2 values" counts every
+sent feature value, zeros included (``log2_value_elements``); KiB counts everything sent to the ego. Results
+without an L0 count (written before it existed) show "n/a" there.
 """
 
 from __future__ import annotations
