@@ -1,4 +1,4 @@
-name: lite-bm2cp
+name: lite-max
 data:
   name: opv2v-lite
   root: /work/data/opv2v-lite
@@ -39,7 +39,7 @@ data:
   num_workers: 0
   max_frames: null
 model:
-  name: bm2cp
+  name: max
   params:
     scale: lite
     bn_momentum: 0.1
@@ -108,6 +108,12 @@ model:
       nms_iou: 0.15
       max_detections: 100
       pre_nms_max: 1000
+    comm:
+      threshold: 0.01
+      smooth_kernel: 5
+      smooth_sigma: 1.0
+      random_topk_train: true
+      confidence_input: fused_alone
     fusion:
       attention_heads: 4
       fcooper_stage: pillars
@@ -164,40 +170,6 @@ model:
     distill:
       teacher: ''
       weight: 39.0625
-    camera:
-      enabled: true
-      num_bins: 48
-      d_min: 2.0
-      d_max: 50.0
-      bin_mode: LID
-      widths:
-      - 16
-      - 32
-      - 64
-      blocks_per_stage: 1
-      head_channels: 32
-      z_range: null
-      depth_mode: all
-      share_depth_with: all
-      depth_loss_weight: 0.0
-    modal:
-      strategy: biased
-      num_heads: 4
-      token_grid:
-      - 8
-      - 16
-      filter_threshold: 0.5
-    preference:
-      importance: learned
-      importance_loss_weight: 1.0
-      confidence_input: fused_alone
-      hybrid_threshold: 0.0
-      lidar_threshold: 0.5
-      camera_threshold: 0.5
-      normal_threshold: 0.5
-      no_hybrid_threshold: 0.5
-    collab:
-      strategy: attention
   init_from: ''
 optim:
   lr: 0.002
@@ -222,7 +194,7 @@ eval:
   - 0.7
   global_sort: true
 run:
-  out_dir: /work/runs/lite12/bm2cp
+  out_dir: /work/runs/lite12/max
   seed: 0
   device: auto
   log_interval: 10
