@@ -1,4 +1,4 @@
-name: lite-max
+name: lite-v2vnet
 data:
   name: opv2v-lite
   root: /work/data/opv2v-lite
@@ -39,7 +39,7 @@ data:
   num_workers: 0
   max_frames: null
 model:
-  name: max
+  name: v2vnet
   params:
     scale: lite
     bn_momentum: 0.1
@@ -194,7 +194,7 @@ eval:
   - 0.7
   global_sort: true
 run:
-  out_dir: /work/runs/lite12/max
+  out_dir: /work/runs/lite12/v2vnet
   seed: 0
   device: auto
   log_interval: 10
