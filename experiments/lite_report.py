@@ -42,7 +42,14 @@ CAMERAS = ("1", "2", "3", "4")
 SENSOR_ROWS = ("both,nearby=both", "camera,nearby=lidar", "camera,nearby=both", "lidar,nearby=lidar",
                "lidar,nearby=both", "both,nearby=camera", "both,nearby=lidar")
 NOISE = ("0.2", "0.4", "0.6")
-HEAD = "| {} | AP@0.3 | AP@0.5 | AP@0.7 | log2 values | log2 L0 (paper) | KiB / frame |\n" + "|---" * 7 + "|"
+COLUMNS = ("AP@0.3", "AP@0.5", "AP@0.7", "log2 values", "log2 L0 (paper)", "KiB / frame")
+
+
+def header(label: str, extra: tuple[str, ...] = ()) -> str:
+    """The markdown header of a :func:`row` table, with ``extra`` columns after the measured ones."""
+    cols = (label, *COLUMNS, *extra)
+    return "| " + " | ".join(cols) + " |\n" + "|---" * len(cols) + "|"
+
 
 
 class Results:
@@ -103,8 +110,7 @@ def main(argv: list[str]) -> int:
 
     print("## Methods (test split)\n\nThe last columns are the paper's Table 1 on the real OPV2V and DAIR-V2X "
           "(Comm / AP@0.5 / AP@0.7), not measured here.\n")
-    print(HEAD.format("method").replace("KiB / frame |", "KiB / frame | paper OPV2V | paper DAIR-V2X |", 1)
-          .replace("|---|---|---|---|---|---|---|", "|---|---|---|---|---|---|---|---|---|", 1))
+    print(header("method", ("paper OPV2V", "paper DAIR-V2X")))
     for m in METHODS:
         r = res.get(f"{m}.yaml")
         if r is not None:
@@ -127,11 +133,10 @@ def main(argv: list[str]) -> int:
                         ("BM2CP hybrid-cell threshold sweep (`model.params.preference.hybrid_threshold`)", b2c_rows)):
         if rows:
             print(f"\n## {title}\n\n* = chosen on validation (largest value within 1 AP@0.5 point of the best).\n")
-            print("| value | AP@0.3 | AP@0.5 | AP@0.7 | log2 values | log2 L0 (paper) | KiB / frame | val AP@0.5 |\n"
-                  + "|---" * 8 + "|")
+            print(header("value", ("val AP@0.5",)))
             print("\n".join(rows))
 
-    print("\n## Missing sensors (BM2CP weights, no fine-tuning)\n\n" + HEAD.format("ego / nearby"))
+    print("\n## Missing sensors (BM2CP weights, no fine-tuning)\n\n" + header("ego / nearby"))
     for s in SENSOR_ROWS:
         r = res.get("bm2cp.yaml" if s == "both,nearby=both" else f"table2/ego={s}.yaml")
         if r is not None:
@@ -143,9 +148,9 @@ def main(argv: list[str]) -> int:
             ("Number of cameras per agent (BM2CP, `--max-cameras N`: each agent's first N)", "cameras", CAMERAS)):
         rows = [row(v, r) for v in values if (r := res.get(f"{folder}/{v}.yaml")) is not None]
         if rows:
-            print(f"\n## {title}\n\n" + HEAD.format(folder) + "\n" + "\n".join(rows))
+            print(f"\n## {title}\n\n" + header(folder) + "\n" + "\n".join(rows))
 
-    print("\n## Cooperative depth switched at evaluation time\n\n" + HEAD.format("depth_mode"))
+    print("\n## Cooperative depth switched at evaluation time\n\n" + header("depth_mode"))
     for mode, rel in (("all (as trained)", "bm2cp.yaml"), ("ego", "depth_eval/ego.yaml"),
                       ("none", "depth_eval/none.yaml")):
         r = res.get(rel)

@@ -14,14 +14,14 @@ import sys
 from pathlib import Path
 
 import yaml
-from lite_report import HEAD, row  # beside this script, whose folder Python puts on sys.path
+from lite_report import header, row  # beside this script, whose folder Python puts on sys.path
 
 
 def main(argv: list[str]) -> int:
     if not argv or any("=" not in a for a in argv):
         print(__doc__)
         return 2
-    print(HEAD.format("method"))
+    print(header("method"))
     for arg in argv:
         label, path = arg.split("=", 1)  # labels cannot hold "=", paths can
         if not Path(path).is_file():

@@ -84,31 +84,26 @@ def group_localization(frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray
                        score_threshold: float = 0.2, min_iou: float = 0.1,
                        min_points: int = 5) -> list[GroupLocalization]:
     """One :class:`GroupLocalization` per group over ``(pred_boxes, pred_scores, gt_boxes, visibility)``."""
-    per_group: list[list[BoxMatches]] = [[] for _ in GROUPS]
-    for boxes, scores, gt, vis in frames:
-        matches = match_boxes(boxes, scores, gt, score_threshold=score_threshold, min_iou=min_iou)
-        groups = vis.groups(min_points)
-        for k in range(len(GROUPS)):
-            sel = groups == k
-            per_group[k].append(BoxMatches(matches.iou[sel], matches.offset[sel], matches.yaw_error_deg[sel],
-                                           matches.size_error[sel]))
+    parts = [(match_boxes(boxes, scores, gt, score_threshold=score_threshold, min_iou=min_iou), vis.groups(min_points))
+             for boxes, scores, gt, vis in frames]
+    iou = np.concatenate([m.iou for m, _ in parts] + [np.zeros(0)])
+    offset = np.concatenate([m.offset for m, _ in parts] + [np.zeros((0, 2))])
+    yaw = np.concatenate([m.yaw_error_deg for m, _ in parts] + [np.zeros(0)])
+    size = np.concatenate([m.size_error for m, _ in parts] + [np.zeros((0, 2))])
+    groups = np.concatenate([g for _, g in parts] + [np.zeros(0, dtype=np.int64)])
+    nan = float("nan")
     out = []
-    for name, parts in zip(GROUPS, per_group):
-        iou = np.concatenate([p.iou for p in parts]) if parts else np.zeros(0)
-        ok = ~np.isnan(iou)
-        offset = np.concatenate([p.offset for p in parts])[ok] if parts else np.zeros((0, 2))
-        yaw = np.concatenate([p.yaw_error_deg for p in parts])[ok] if parts else np.zeros(0)
-        size = np.concatenate([p.size_error for p in parts])[ok] if parts else np.zeros((0, 2))
+    for k, name in enumerate(GROUPS):
+        ok = (groups == k) & ~np.isnan(iou)
         n = int(ok.sum())
-        nan = float("nan")
         out.append(GroupLocalization(
-            group=name, gt=len(iou), matched=n,
+            group=name, gt=int((groups == k).sum()), matched=n,
             median_iou=float(np.median(iou[ok])) if n else nan,
             tight_share=float(np.mean(iou[ok] >= 0.7)) if n else nan,
-            median_centre_error=float(np.median(np.hypot(offset[:, 0], offset[:, 1]))) if n else nan,
-            mean_offset=(float(offset[:, 0].mean()), float(offset[:, 1].mean())) if n else (nan, nan),
-            median_yaw_error_deg=float(np.median(yaw)) if n else nan,
-            mean_size_error=(float(size[:, 0].mean()), float(size[:, 1].mean())) if n else (nan, nan)))
+            median_centre_error=float(np.median(np.hypot(offset[ok, 0], offset[ok, 1]))) if n else nan,
+            mean_offset=(float(offset[ok, 0].mean()), float(offset[ok, 1].mean())) if n else (nan, nan),
+            median_yaw_error_deg=float(np.median(yaw[ok])) if n else nan,
+            mean_size_error=(float(size[ok, 0].mean()), float(size[ok, 1].mean())) if n else (nan, nan)))
     return out
 
 
