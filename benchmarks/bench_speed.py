@@ -37,7 +37,7 @@ from bm2cp.geometry.poses import pose_from_xyz_yaw  # noqa: E402
 from bm2cp.models.comm.message import pack_bev  # noqa: E402
 from bm2cp.models.fusion.attention import AttentionFusion  # noqa: E402
 from bm2cp.models.parts import AgentFeatures, CommOutput  # noqa: E402
-import bm2cp.models.detector as detector  # noqa: E402
+import bm2cp.models.collaboration as collaboration  # noqa: E402
 from bm2cp.models.config import detector_config  # noqa: E402
 from bm2cp.models.zoo import build_model  # noqa: E402
 
@@ -100,7 +100,7 @@ def bench_fusion_stage(reps: int) -> None:
         msgs = [[pack_bev(sender=j, receiver=0, features=x[s + j], mask=sent[s + j], transform=to_ego[s + j])
                  for j in (1, 2)] for s in (0, 3)]
         feats = AgentFeatures(bev=x, grid=grid, valid=torch.ones(6, dtype=torch.bool), occupancy=torch.ones(6, 1, ny, nx))
-        maps, mask = detector.receive_bev(feats, CommOutput(mask=sent.float(), messages=msgs), record_len)
+        maps, mask = collaboration.receive_bev(feats, CommOutput(mask=sent.float(), messages=msgs), record_len)
         fusion(maps, mask, record_len).square().mean().backward()
 
     times = {"old": [], "new": []}
