@@ -10,7 +10,10 @@
 #   experiments/lite_lanes.sh DATA_DIR RUNS_DIR "LANE1 METHODS" "LANE2 METHODS"
 #   e.g. experiments/lite_lanes.sh data/opv2v-lite runs/lite12 "bm2cp early concat" "where2comm max"
 #   dair-lite: experiments/lite_lanes.sh data/dair-lite runs/dair12 "early-dair disconet-dair" "bm2cp-dair"
-#   (a METHOD trains the packaged experiment lite-METHOD into RUNS_DIR/METHOD)
+#   (a METHOD trains the packaged experiment lite-METHOD into RUNS_DIR/METHOD; two names are not experiments:
+#   `bm2cp_dropout` is lite-bm2cp with sensor drop-out 0.1 / 0.1 (Table 2 with drop-out training), and
+#   `table3/VARIANT` is lite-bm2cp with model.name=VARIANT at the common 6-epoch schedule of Table 3, e.g.
+#   "table3/bm2cp table3/bm2cp_modal_none")
 #
 # The data is `bm2cp simulate --preset opv2v-lite --out DATA_DIR --scenarios train=12,validate=3,test=4
 # --frames 40 --seed 2023 --workers 2` (Embree's ray casting makes a re-simulation differ slightly between
@@ -27,10 +30,17 @@ last_step() {  # newest complete step-N folder of a run, or nothing
     [ -f "$d/model.safetensors" ] && [ -f "$d/state.safetensors" ] && echo "$d"; done | sort | tail -1
 }
 
+runs_in() {  # run folders of RUNS_DIR, as names relative to it: METHOD and table3/VARIANT
+  for d in "$1"/*/ "$1"/table3/*/; do
+    [ -d "$d" ] || continue
+    d=${d%/}; echo "${d#"$1"/}"
+  done
+}
+
 if [ "${1:-}" = "--save" ]; then
   RUNS=$2
-  for run in "$RUNS"/*/; do
-    m=$(basename "$run"); last=$(last_step "$run" || true)
+  for m in $(runs_in "$RUNS"); do
+    run=$RUNS/$m; last=$(last_step "$run" || true)
     [ -n "$last" ] || continue
     if grep -q "end $m rc 0" "$RUNS/RUNS.md" 2>/dev/null; then rm -rf "${PROGRESS:?}/$m"; continue; fi  # finished
     rm -rf "${PROGRESS:?}/$m"; mkdir -p "$PROGRESS/$m/checkpoints"
@@ -45,9 +55,10 @@ fi
 DATA=$1
 RUNS=$2
 mkdir -p "$RUNS"
-for saved in "$PROGRESS"/*/; do
-  [ -d "$saved" ] || continue
-  m=$(basename "$saved"); have=$(last_step "$RUNS/$m" || true); got=$(last_step "$saved" || true)
+for m in $(runs_in "$PROGRESS"); do
+  saved=$PROGRESS/$m; got=$(last_step "$saved" || true)
+  [ -n "$got" ] || continue
+  have=$(last_step "$RUNS/$m" || true)
   if [ -z "$have" ] || [ "$(basename "$got")" \> "$(basename "$have")" ]; then
     mkdir -p "$RUNS/$m/checkpoints"
     cp -r "$got" "$RUNS/$m/checkpoints/"
@@ -63,12 +74,18 @@ TEACHER=bm2cp/pretrained/lite-early.safetensors
 
 lane() {
   for m in $1; do
-    extra=()
-    [ "$m" = disconet ] && extra=("model.params.distill.teacher=$TEACHER")
-    [ "$m" = disconet-dair ] && extra=("model.params.distill.teacher=$RUNS/early-dair")  # same lane, after it
-    echo "$(date -u +%FT%TZ) start $m commit $(git rev-parse --short HEAD) ${extra[*]}" >> "$RUNS/RUNS.md"
-    $BM2CP train "lite-$m" "data.root=$DATA" data.num_workers=0 run.progress=false "${extra[@]}" --out "$RUNS/$m" \
-      --resume >> "$RUNS/$m.train.log" 2>&1 && rc=0 || rc=$?
+    experiment=lite-$m; extra=()
+    case $m in
+      disconet) extra=("model.params.distill.teacher=$TEACHER") ;;
+      disconet-dair) extra=("model.params.distill.teacher=$RUNS/early-dair") ;;  # same lane, after it
+      bm2cp_dropout) experiment=lite-bm2cp
+        extra=(data.sensor_dropout.lidar_prob=0.1 data.sensor_dropout.camera_prob=0.1) ;;
+      table3/*) experiment=lite-bm2cp; extra=("model.name=${m#table3/}" optim.epochs=6) ;;
+    esac
+    mkdir -p "$(dirname "$RUNS/$m")"
+    echo "$(date -u +%FT%TZ) start $m commit $(git rev-parse --short HEAD) $experiment ${extra[*]}" >> "$RUNS/RUNS.md"
+    $BM2CP train "$experiment" "data.root=$DATA" data.num_workers=0 run.progress=false "${extra[@]}" \
+      --out "$RUNS/$m" --resume >> "$RUNS/$m.train.log" 2>&1 && rc=0 || rc=$?
     echo "$(date -u +%FT%TZ) end $m rc $rc" >> "$RUNS/RUNS.md"
   done
 }

@@ -5,6 +5,11 @@ The weights a_j are chosen by :class:`~bm2cp.models.comm.when2com.When2comCommun
 (soft in training, pruned at test) and arrive as ``AgentContext.agent_weights``; the maps F^_j are the
 received ones, warped into the ego frame (zeros outside a collaborator's view and for collaborators that sent
 nothing, whose weight is 0). The fusion has no parameters of its own.
+
+Consequence on BEV maps (kept, as the original and OpenCOOD/HEAL do it): where only the ego sees, the fused
+cell is ``a_0 F_0``, the ego's own feature scaled by its weight, and ``a_0`` falls with the number of agents
+(``experiments/when2com_probe.py`` prints it for a trained run). The original's agents all observe the same
+scene, so its maps are never empty there.
 """
 
 from __future__ import annotations
