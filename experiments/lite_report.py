@@ -5,7 +5,8 @@
 Reads (each optional; a missing file is left out of its table and listed at the end): ``<m>.yaml`` for every
 method and ``late.yaml``; ``bm2cp_sendall.yaml``; ``where2comm_sweep/`` and ``bm2cp_sweep/``
 (``validate-<v>.yaml``, ``test-<v>.yaml``, ``chosen.yaml``); ``table2/ego=<s>,nearby=<s>.yaml``;
-``agents/<n>.yaml``; ``cameras/<n>.yaml``; ``depth_eval/<mode>.yaml``; ``noise/<m>-<std>.yaml``,
+``bm2cp_dropout.yaml`` and ``table2_dropout/ego=<s>,nearby=<s>.yaml`` (BM2CP trained with sensor drop-out);
+``table3/<variant>.yaml`` (the ablations at their common schedule); ``agents/<n>.yaml``; ``cameras/<n>.yaml``; ``depth_eval/<mode>.yaml``; ``noise/<m>-<std>.yaml``,
 ``noise/where2comm-<threshold>-<std>.yaml``; ``robust/<m>-<std>.yaml`` and ``robust/bm2cp-all-<std>.yaml``
 (``--pose-correction`` runs). AP is in percent; "log2 L0" is the paper's Comm (Sec. 4.1: log2 of the non-zero
 feature values a frame's collaborators send to the ego, ``communication.log2_l0``); "log2 values" counts every
@@ -42,6 +43,14 @@ CAMERAS = ("1", "2", "3", "4")
 SENSOR_ROWS = ("both,nearby=both", "camera,nearby=lidar", "camera,nearby=both", "lidar,nearby=lidar",
                "lidar,nearby=both", "both,nearby=camera", "both,nearby=lidar")
 NOISE = ("0.2", "0.4", "0.6")
+#: Table 3's rows: (zoo name, what it changes), BM2CP itself first; all trained at one common schedule.
+ABLATIONS = (("bm2cp", "BM2CP (LiDAR-guided modal fusion, cooperative depth, attention)"),
+             ("bm2cp_modal_equal", "3a: equal (unguided) modal fusion"),
+             ("bm2cp_modal_none", "3a: camera and LiDAR cells added"),
+             ("bm2cp_depth_none", "3b: no cooperative depth"),
+             ("bm2cp_depth_ego", "3b: the ego's own depth only"),
+             ("bm2cp_collab_max", "3c: max collaborative fusion"),
+             ("bm2cp_collab_concat", "3c: concat collaborative fusion"))
 COLUMNS = ("AP@0.3", "AP@0.5", "AP@0.7", "log2 values", "log2 L0 (paper)", "KiB / frame")
 
 
@@ -136,11 +145,23 @@ def main(argv: list[str]) -> int:
             print(header("value", ("val AP@0.5",)))
             print("\n".join(rows))
 
-    print("\n## Missing sensors (BM2CP weights, no fine-tuning)\n\n" + header("ego / nearby"))
-    for s in SENSOR_ROWS:
-        r = res.get("bm2cp.yaml" if s == "both,nearby=both" else f"table2/ego={s}.yaml")
-        if r is not None:
-            print(row(s.replace(",nearby=", " / "), r))
+    for title, main_file, folder in (
+            ("Missing sensors (BM2CP weights, no fine-tuning)", "bm2cp.yaml", "table2"),
+            ("Missing sensors, BM2CP trained with sensor drop-out (LiDAR 0.1 / camera 0.1 per agent)",
+             "bm2cp_dropout.yaml", "table2_dropout")):
+        if folder == "table2_dropout" and not (res.root / folder).is_dir():
+            continue
+        print(f"\n## {title}\n\n" + header("ego / nearby"))
+        for s in SENSOR_ROWS:
+            r = res.get(main_file if s == "both,nearby=both" else f"{folder}/ego={s}.yaml")
+            if r is not None:
+                print(row(s.replace(",nearby=", " / "), r))
+
+    if (res.root / "table3").is_dir():
+        rows = [row(f"{name}: {what}", r) for name, what in ABLATIONS
+                if (r := res.get(f"table3/{name}.yaml")) is not None]
+        print("\n## Ablations (Table 3; every row trained at the same shorter schedule, BM2CP included)\n\n"
+              + header("variant") + "\n" + "\n".join(rows))
 
     for title, folder, values in (
             ("Number of agents (BM2CP, `--max-agents N`: the ego and its N - 1 nearest; test frames have 2 or 4)",

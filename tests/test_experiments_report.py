@@ -50,6 +50,31 @@ def test_report_rows_chosen_point_and_missing(tmp_path: Path) -> None:
     assert "Not found:" in text and "attention.yaml" in text
 
 
+def test_report_dropout_and_ablation_tables(tmp_path: Path) -> None:
+    _result(tmp_path / "bm2cp.yaml", (0.7, 0.6, 0.3))
+    _result(tmp_path / "bm2cp_dropout.yaml", (0.68, 0.58, 0.28))
+    _result(tmp_path / "table2_dropout/ego=camera,nearby=lidar.yaml", (0.4, 0.3, 0.1), log2=13.0, l0=12.0)
+    _result(tmp_path / "table3/bm2cp.yaml", (0.6, 0.5, 0.2))
+    _result(tmp_path / "table3/bm2cp_modal_none.yaml", (0.55, 0.45, 0.15))
+
+    text = _report(tmp_path)
+    dropout = text.split("## Missing sensors, BM2CP trained with sensor drop-out", 1)[1].split("\n## ", 1)[0]
+    assert "| both / both | 68.00 | 58.00 | 28.00 |" in dropout
+    assert "| camera / lidar | 40.00 | 30.00 | 10.00 | 13.00 | 12.00 |" in dropout
+    ablations = text.split("## Ablations (Table 3", 1)[1].split("\n## ", 1)[0]
+    rows = [ln for ln in ablations.splitlines() if ln.startswith("| bm2cp")]
+    assert rows[0].startswith("| bm2cp: BM2CP") and "| 60.00 | 50.00 | 20.00 |" in rows[0]
+    assert rows[1].startswith("| bm2cp_modal_none: 3a: camera and LiDAR cells added | 55.00 | 45.00 | 15.00 |")
+    assert "table3/bm2cp_depth_ego.yaml" in text.split("Not found:", 1)[1]
+
+
+def test_report_without_dropout_or_ablations_leaves_their_tables_out(tmp_path: Path) -> None:
+    _result(tmp_path / "bm2cp.yaml", (0.7, 0.6, 0.3))
+    text = _report(tmp_path)
+    assert "## Missing sensors (BM2CP weights" in text
+    assert "drop-out" not in text and "Ablations" not in text
+
+
 def test_report_without_folder_prints_usage(tmp_path: Path) -> None:
     out = subprocess.run([sys.executable, str(SCRIPT), str(tmp_path / "absent")], capture_output=True, text=True)
     assert out.returncode == 2 and "lite_report.py" in out.stdout
