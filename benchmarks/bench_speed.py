@@ -5,7 +5,8 @@ old and new interleaved in one run, medians, one thread by default (the CPU trai
 
 - Voxeliser: one 120k-point cloud (uniform over a box larger than the lite range) on the lite pillar grid, 32
   points / 32000 pillars; also spconv 2.x's CPU ``PointToVoxel`` when ``spconv`` is importable (optional: it is
-  not a dependency of the project), with a check that its pillars equal ours.
+  not a dependency of the project; ``pip install --no-deps spconv==2.3.8 cumm==0.8.2`` then
+  ``pip install ccimport fire pccm pybind11`` keeps the installed torch), with a check that its pillars equal ours.
 - Fusion stage (``receive_bev`` + ``AttentionFusion``, forward + backward) of 2 samples x 3 agents, 96 channels on
   the lite head grid, collaborators sending a random quarter of their cells from yawed poses.
 - Training step (forward + loss + backward + Adam step) and eval latency (forward + decoding) of lite models on
