@@ -6,7 +6,8 @@ The agents' maps of a sample, already in its ego frame, form a (A, H, W) volume 
 1. 3D local window attention: the tokens of a P x P window of cells over all A agents (A P^2 tokens) attend to
    each other: pre-norm multi-head self-attention (``C / dim_head`` heads, no qkv bias) with a learned 3D
    relative position bias of (2L - 1)(2P - 1)^2 entries per head, keys of absent data set to -inf, residual;
-   then a pre-norm FFN (Linear, GELU, dropout, Linear, dropout) with its residual;
+   then a pre-norm FFN (Linear, GELU, dropout, Linear, dropout) with its residual (every dropout a
+   :class:`~bm2cp.models.fusion.dropout.Dropout`: torch's distribution, a cheaper mask on the CPU);
 2. 3D global grid attention: the same on a dilated P x P grid (cells ``H/P`` and ``W/P`` apart), which mixes
    the whole map in one step.
 The head is the mean over the sample's agents, then LayerNorm and Linear (per cell).
@@ -32,6 +33,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from bm2cp.models.fusion.collab import pad_agents
+from bm2cp.models.fusion.dropout import Dropout
 from bm2cp.models.parts import CollabFusion
 
 
@@ -79,7 +81,7 @@ class WindowAttention3D(nn.Module):
         self.heads, self.window, self.max_agents = channels // dim_head, window, max_agents
         self.norm = nn.LayerNorm(channels)
         self.qkv = nn.Linear(channels, 3 * channels, bias=False)
-        self.proj = nn.Sequential(nn.Linear(channels, channels, bias=False), nn.Dropout(dropout))
+        self.proj = nn.Sequential(nn.Linear(channels, channels, bias=False), Dropout(dropout))
         self.bias_table = nn.Parameter(torch.empty((2 * max_agents - 1) * (2 * window - 1) ** 2, self.heads))
         nn.init.trunc_normal_(self.bias_table, std=0.02)
         self.register_buffer("rel_index", relative_position_index(max_agents, window), persistent=False)
@@ -101,8 +103,8 @@ class FeedForward(nn.Module):
 
     def __init__(self, *, channels: int, hidden: int, dropout: float) -> None:
         super().__init__()
-        self.net = nn.Sequential(nn.LayerNorm(channels), nn.Linear(channels, hidden), nn.GELU(), nn.Dropout(dropout),
-                                 nn.Linear(hidden, channels), nn.Dropout(dropout))
+        self.net = nn.Sequential(nn.LayerNorm(channels), nn.Linear(channels, hidden), nn.GELU(), Dropout(dropout),
+                                 nn.Linear(hidden, channels), Dropout(dropout))
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         return x + self.net(x)

@@ -27,7 +27,8 @@ Choices:
 - MSwin: one bias table per branch shared by its heads, as OpenCOOD, started at N(0, 0.02^2) (Swin's init;
   OpenCOOD: N(0, 1)). H and W are zero-padded per branch to multiples of its window, the padded cells masked
   as keys and cropped (OpenCOOD requires divisible maps); split attention pools the real cells only.
-- Edge-type matrices start Xavier-uniform per head matrix; all dropouts use ``dropout`` (OpenCOOD: 0.3).
+- Edge-type matrices start Xavier-uniform per head matrix; all dropouts use ``dropout`` (OpenCOOD: 0.3), drawn
+  as :class:`~bm2cp.models.fusion.dropout.Dropout` (torch's distribution, a cheaper mask on the CPU).
 """
 
 from __future__ import annotations
@@ -40,6 +41,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from bm2cp.models.fusion.cobevt import FeedForward
+from bm2cp.models.fusion.dropout import Dropout
 from bm2cp.models.parts import AgentContext, CollabFusion, sample_offsets
 
 #: Node types of HMSA (vehicle, infrastructure); edge types are NUM_TYPES ** 2.
@@ -87,7 +89,7 @@ class HeteroAgentAttention(nn.Module):
         for w in (self.w_att, self.w_msg):
             for matrix in w.data.view(-1, dim_head, dim_head):
                 nn.init.xavier_uniform_(matrix)
-        self.drop = nn.Dropout(dropout)
+        self.drop = Dropout(dropout)
 
     def forward(self, x: torch.Tensor, keep: torch.Tensor, types: torch.Tensor) -> torch.Tensor:
         b, l, h, w, _ = x.shape
@@ -146,7 +148,7 @@ class WindowAttention(nn.Module):
         self.bias_table = nn.Parameter(torch.empty((2 * window - 1) ** 2))
         nn.init.trunc_normal_(self.bias_table, std=0.02)
         self.register_buffer("rel_index", relative_index(window), persistent=False)
-        self.out = nn.Sequential(nn.Linear(heads * dim_head, channels), nn.Dropout(dropout))
+        self.out = nn.Sequential(nn.Linear(heads * dim_head, channels), Dropout(dropout))
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         n, h, w, c = x.shape
