@@ -22,7 +22,7 @@ test: $(STAMP)
 	$(PY) -m pytest -q
 
 bench: $(STAMP)
-	for b in benchmarks/bench_*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
+	PY=$(PY) benchmarks/run_all.sh
 
 clean:
 	rm -rf $(VENV) runs build *.egg-info

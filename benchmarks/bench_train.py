@@ -28,6 +28,8 @@ from bm2cp.engine.checkpoint import CheckpointManager, TrainState, load_model_we
 from bm2cp.engine.experiment import load_experiment
 from bm2cp.engine.rng import gather_rng
 
+PRETRAINED = Path(__file__).resolve().parents[1] / "bm2cp" / "pretrained"
+
 
 def synthetic_sample(rng: np.random.Generator, *, points: int, cameras: bool, hw: tuple[int, int]) -> CooperativeSample:
     h, w = hw
@@ -48,6 +50,13 @@ def synthetic_sample(rng: np.random.Generator, *, points: int, cameras: bool, hw
                              to_ego_clean=to_ego.copy(), gt_boxes=gt, gt_ids=np.arange(2))
 
 
+def teacher_override(name: str) -> list[str]:
+    """DiscoNet's student needs its frozen early-fusion teacher: the packaged lite one (same grid and channels)."""
+    if "disconet" not in name:
+        return []
+    return [f"model.params.distill.teacher={PRETRAINED / 'lite-early.safetensors'}"]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--methods", nargs="*", default=[n for n in packaged_configs() if n.startswith("lite-")])
@@ -58,7 +67,7 @@ def main() -> None:
     print(f"device {device}, torch threads {torch.get_num_threads()}, {args.points} points/agent, batch 2 x 3 agents")
     rng = np.random.default_rng(0)
     for name in args.methods:
-        cfg = load_experiment(resolve_config(name))
+        cfg = load_experiment(resolve_config(name), teacher_override(name))
         model = build_model(cfg).to(device)
         hw = tuple(cfg.data.image_size)
         cams = getattr(model, "modalities", "lidar") != "lidar"

@@ -1,6 +1,7 @@
 """The benchmarks behind ``make bench`` still run against the current package (a moved function breaks them
-silently otherwise): the speed benchmark's voxeliser and fusion-stage comparisons, and the loading benchmark on
-a freshly simulated scenario, each at its smallest size."""
+silently otherwise): the speed benchmark's voxeliser and fusion-stage comparisons, the loading benchmark on
+a freshly simulated scenario, and the training benchmark on DiscoNet (which needs its packaged teacher), each at
+its smallest size."""
 
 from __future__ import annotations
 
@@ -40,3 +41,13 @@ def test_bench_loading_runs(capsys, monkeypatch):
     assert loading.main() == 0
     line = [ln for ln in capsys.readouterr().out.splitlines() if ln.startswith("lite-no_fusion")]
     assert len(line) == 1 and "step / load(1 worker)" in line[0]
+
+
+@pytest.mark.slow
+def test_bench_train_runs_disconet_with_the_packaged_teacher(capsys, monkeypatch):
+    train = _load("bench_train")
+    monkeypatch.setattr(sys, "argv", ["bench_train.py", "--methods", "lite-disconet", "--steps", "1",
+                                      "--points", "2000"])
+    train.main()
+    line = [ln for ln in capsys.readouterr().out.splitlines() if ln.startswith("lite-disconet")]
+    assert len(line) == 1 and "steps/s" in line[0]
