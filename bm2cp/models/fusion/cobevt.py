@@ -81,7 +81,7 @@ class WindowAttention3D(nn.Module):
         self.heads, self.window, self.max_agents = channels // dim_head, window, max_agents
         self.norm = nn.LayerNorm(channels)
         self.qkv = nn.Linear(channels, 3 * channels, bias=False)
-        self.proj = nn.Sequential(nn.Linear(channels, channels, bias=False), Dropout(dropout))
+        self.proj = nn.Sequential(nn.Linear(channels, channels, bias=False), Dropout(p=dropout))
         self.bias_table = nn.Parameter(torch.empty((2 * max_agents - 1) * (2 * window - 1) ** 2, self.heads))
         nn.init.trunc_normal_(self.bias_table, std=0.02)
         self.register_buffer("rel_index", relative_position_index(max_agents, window), persistent=False)
@@ -103,8 +103,8 @@ class FeedForward(nn.Module):
 
     def __init__(self, *, channels: int, hidden: int, dropout: float) -> None:
         super().__init__()
-        self.net = nn.Sequential(nn.LayerNorm(channels), nn.Linear(channels, hidden), nn.GELU(), Dropout(dropout),
-                                 nn.Linear(hidden, channels), Dropout(dropout))
+        self.net = nn.Sequential(nn.LayerNorm(channels), nn.Linear(channels, hidden), nn.GELU(), Dropout(p=dropout),
+                                 nn.Linear(hidden, channels), Dropout(p=dropout))
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         return x + self.net(x)

@@ -18,7 +18,7 @@ from torch import nn
 class Dropout(nn.Module):
     """``forward(x)`` -> x with each element zeroed with probability ``p`` (training only), the rest scaled."""
 
-    def __init__(self, p: float) -> None:
+    def __init__(self, *, p: float) -> None:
         super().__init__()
         if not 0.0 <= p < 1.0:
             raise ValueError(f"dropout probability {p} must be in [0, 1)")

@@ -89,7 +89,7 @@ class HeteroAgentAttention(nn.Module):
         for w in (self.w_att, self.w_msg):
             for matrix in w.data.view(-1, dim_head, dim_head):
                 nn.init.xavier_uniform_(matrix)
-        self.drop = Dropout(dropout)
+        self.drop = Dropout(p=dropout)
 
     def forward(self, x: torch.Tensor, keep: torch.Tensor, types: torch.Tensor) -> torch.Tensor:
         b, l, h, w, _ = x.shape
@@ -148,7 +148,7 @@ class WindowAttention(nn.Module):
         self.bias_table = nn.Parameter(torch.empty((2 * window - 1) ** 2))
         nn.init.trunc_normal_(self.bias_table, std=0.02)
         self.register_buffer("rel_index", relative_index(window), persistent=False)
-        self.out = nn.Sequential(nn.Linear(heads * dim_head, channels), Dropout(dropout))
+        self.out = nn.Sequential(nn.Linear(heads * dim_head, channels), Dropout(p=dropout))
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         n, h, w, c = x.shape
