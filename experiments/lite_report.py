@@ -6,7 +6,8 @@ Reads (each optional; a missing file is left out of its table and listed at the 
 method and ``late.yaml``; ``bm2cp_sendall.yaml``; ``where2comm_sweep/`` and ``bm2cp_sweep/``
 (``validate-<v>.yaml``, ``test-<v>.yaml``, ``chosen.yaml``); ``table2/ego=<s>,nearby=<s>.yaml``;
 ``bm2cp_dropout.yaml`` and ``table2_dropout/ego=<s>,nearby=<s>.yaml`` (BM2CP trained with sensor drop-out);
-``table3/<variant>.yaml`` (the ablations at their common schedule); ``agents/<n>.yaml``; ``cameras/<n>.yaml``; ``depth_eval/<mode>.yaml``; ``noise/<m>-<std>.yaml``,
+``table3/<variant>.yaml`` (the ablations at their common schedule); ``agents/<n>.yaml``; ``cameras/<n>.yaml``;
+``depth_eval/<mode>.yaml``; ``noise/<m>-<std>.yaml``,
 ``noise/where2comm-<threshold>-<std>.yaml``; ``robust/<m>-<std>.yaml`` and ``robust/bm2cp-all-<std>.yaml``
 (``--pose-correction`` runs). AP is in percent; "log2 L0" is the paper's Comm (Sec. 4.1: log2 of the non-zero
 feature values a frame's collaborators send to the ego, ``communication.log2_l0``); "log2 values" counts every
