@@ -21,8 +21,9 @@ from pathlib import Path
 import torch
 
 from bm2cp.engine import builders
-from bm2cp.engine.checkpoint import load_model_weights
+from bm2cp.engine.checkpoint import load_model_weights, resolve_checkpoint
 from bm2cp.engine.experiment import load_experiment
+from bm2cp.errors import BM2CPError
 from bm2cp.models.comm.when2com import When2comCommunication
 
 
@@ -34,12 +35,13 @@ def main() -> int:
     ap.add_argument("--frames", type=int, default=120)
     args = ap.parse_args()
     torch.set_num_threads(1)
-    cfg = load_experiment(args.run / "config.yaml", [*args.overrides, "data.num_workers=0"])
-    model = builders.build_model(cfg)
-    ckpts = sorted((args.run / "checkpoints").glob("step-*/model.safetensors"))
-    if not ckpts:
-        sys.exit(f"{args.run}: no checkpoints/step-*/model.safetensors")
-    load_model_weights(model, ckpts[-1])
+    try:
+        cfg = load_experiment(args.run / "config.yaml", [*args.overrides, "data.num_workers=0"])
+        model = builders.build_model(cfg)
+        weights_file, _ = resolve_checkpoint(args.run)  # the run's best checkpoint, else its last
+        load_model_weights(model, weights_file)
+    except BM2CPError as err:
+        sys.exit(str(err))
     model.eval()
     comm = next((m for m in model.modules() if isinstance(m, When2comCommunication)), None)
     if comm is None:
@@ -56,7 +58,7 @@ def main() -> int:
         w = weights.pop()
         n = int(batch.record_len[0])
         by_agents[n].append((float(w[0]), float(w[1:n].max()) if n > 1 else 0.0))
-    print(f"{ckpts[-1]} on {args.split}, first {args.frames} frames (eval mode, pruning at {comm.prune_threshold})")
+    print(f"{weights_file} on {args.split}, first {args.frames} frames (eval mode, pruning at {comm.prune_threshold})")
     print("| agents | frames | ego weight a_0: mean | min | max | largest collaborator weight: mean |")
     print("|---|---|---|---|---|---|")
     for n in sorted(by_agents):
