@@ -123,4 +123,8 @@ for n in 0.2 0.4 0.6; do
   [ -f "$R/robust/bm2cp-$n.yaml" ] || $BM2CP eval "$RUNS/bm2cp" --split test --noise-std "$n" --pose-correction \
     --out "$R/robust/bm2cp-$n.yaml" > /dev/null
 done
+# wall-clock training time of every run (Table 1's and Table 3's "train h" columns)
+"$PY" experiments/train_time.py "$RUNS" --out "$R/train_time.yaml"
+"$PY" experiments/train_time.py "$RUNS/table3" --out "$R/table3/train_time.yaml"
+"$PY" experiments/train_time.py "$RUNS/dair" --out "$R/dair/train_time.yaml"
 echo "results in $R"

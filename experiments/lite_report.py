@@ -7,7 +7,7 @@ method and ``late.yaml``; ``bm2cp_sendall.yaml``; ``where2comm_sweep/`` and ``bm
 (``validate-<v>.yaml``, ``test-<v>.yaml``, ``chosen.yaml``); ``table2/ego=<s>,nearby=<s>.yaml``;
 ``bm2cp_dropout.yaml`` and ``table2_dropout/ego=<s>,nearby=<s>.yaml`` (BM2CP trained with sensor drop-out);
 ``table3/<variant>.yaml`` (the ablations at their common schedule); ``agents/<n>.yaml``; ``cameras/<n>.yaml``;
-``depth_eval/<mode>.yaml``; ``noise/<m>-<std>.yaml``,
+``depth_eval/<mode>.yaml``; ``train_time.yaml`` and ``table3/train_time.yaml`` (``train_time.py``); ``noise/<m>-<std>.yaml``,
 ``noise/where2comm-<threshold>-<std>.yaml``; ``robust/<m>-<std>.yaml`` and ``robust/bm2cp-all-<std>.yaml``
 (``--pose-correction`` runs). AP is in percent; "log2 L0" is the paper's Comm (Sec. 4.1: log2 of the non-zero
 feature values a frame's collaborators send to the ego, ``communication.log2_l0``); "log2 values" counts every
@@ -17,6 +17,7 @@ without an L0 count (written before it existed) show "n/a" there.
 
 from __future__ import annotations
 
+import functools
 import sys
 from pathlib import Path
 
@@ -93,6 +94,12 @@ def l0(comm: dict) -> str:
     return "n/a" if "log2_l0" not in comm else f"{comm['log2_l0'] or 0.0:.2f}"
 
 
+def train_hours(times: dict, m: str) -> str:
+    """A ``train h`` cell from ``train_time.py``'s mapping; late fusion runs the no_fusion detector."""
+    t = times.get("no_fusion" if m == "late" else m)
+    return f" {t['hours']:.2f} |" if t else " - |"
+
+
 def sweep(res: Results, folder: str) -> tuple[list[str], str | None]:
     """Rows of a comm_sweep.py folder (test metrics, validation AP@0.5 last) and the chosen value."""
     if not (res.root / folder).is_dir():
@@ -118,26 +125,30 @@ def main(argv: list[str]) -> int:
     w2c_rows, w2c = sweep(res, "where2comm_sweep")
     b2c_rows, b2c = sweep(res, "bm2cp_sweep")
 
-    print("## Methods (test split)\n\nThe last columns are the paper's Table 1 on the real OPV2V and DAIR-V2X "
+    times = res.get("train_time.yaml") or {}
+    hours = functools.partial(train_hours, times)
+
+    print("## Methods (test split)\n\n\"train h\" is the wall-clock training time (`train_time.py`; late fusion: "
+          "the no_fusion detector's). The last columns are the paper's Table 1 on the real OPV2V and DAIR-V2X "
           "(Comm / AP@0.5 / AP@0.7), not measured here.\n")
-    print(header("method", ("paper OPV2V", "paper DAIR-V2X")))
+    print(header("method", ("train h", "paper OPV2V", "paper DAIR-V2X")))
     for m in METHODS:
         r = res.get(f"{m}.yaml")
         if r is not None:
             paper = PAPER_TABLE1.get(m)
             extra = " - | - |" if paper is None else "".join(f" {c:g} / {a:.2f} / {b:.2f} |" for c, a, b in paper)
-            print(row(m + (" (threshold of training)" if m == "where2comm" else ""), r, extra))
+            print(row(m + (" (threshold of training)" if m == "where2comm" else ""), r, hours(m) + extra))
         if m == "where2comm" and w2c is not None:
             r = res.get(f"where2comm_sweep/test-{w2c}.yaml")
             if r is not None:
-                print(row(f"where2comm, threshold {w2c} (chosen on validation)", r, " - | - |"))
+                print(row(f"where2comm, threshold {w2c} (chosen on validation)", r, hours(m) + " - | - |"))
         if m == "bm2cp" and b2c is not None:
             r = res.get(f"bm2cp_sweep/test-{b2c}.yaml")
             if r is not None:
-                print(row(f"bm2cp, hybrid threshold {b2c} (chosen on validation)", r, " - | - |"))
+                print(row(f"bm2cp, hybrid threshold {b2c} (chosen on validation)", r, hours(m) + " - | - |"))
         if m == "bm2cp" and (res.root / "bm2cp_sendall.yaml").is_file():
             print(row("bm2cp, every cell sent (all preference thresholds 0)", res.get("bm2cp_sendall.yaml"),
-                      " - | - |"))
+                      hours(m) + " - | - |"))
 
     for title, rows in (("Where2comm threshold sweep", w2c_rows),
                         ("BM2CP hybrid-cell threshold sweep (`model.params.preference.hybrid_threshold`)", b2c_rows)):
@@ -159,10 +170,11 @@ def main(argv: list[str]) -> int:
                 print(row(s.replace(",nearby=", " / "), r))
 
     if (res.root / "table3").is_dir():
-        rows = [row(f"{name}: {what}", r) for name, what in ABLATIONS
+        t3_times = res.get("table3/train_time.yaml") or {}
+        rows = [row(f"{name}: {what}", r, train_hours(t3_times, name)) for name, what in ABLATIONS
                 if (r := res.get(f"table3/{name}.yaml")) is not None]
         print("\n## Ablations (Table 3; every row trained at the same shorter schedule, BM2CP included)\n\n"
-              + header("variant") + "\n" + "\n".join(rows))
+              + header("variant", ("train h",)) + "\n" + "\n".join(rows))
 
     for title, folder, values in (
             ("Number of agents (BM2CP, `--max-agents N`: the ego and its N - 1 nearest; test frames have 2 or 4)",

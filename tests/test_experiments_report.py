@@ -95,3 +95,47 @@ def test_sweep_reuses_results_and_takes_overrides_after_values(tmp_path: Path) -
 
     bad = subprocess.run([*cmd[:-1], "abc"], capture_output=True, text=True)
     assert bad.returncode == 2 and "'abc' is not a number" in bad.stderr
+
+
+TRAIN_TIME = SCRIPT.with_name("train_time.py")
+
+
+def test_train_time_sums_each_process_and_the_report_prints_it(tmp_path: Path) -> None:
+    import json
+
+    run = tmp_path / "runs" / "bm2cp"
+    run.mkdir(parents=True)
+    (run / "config.yaml").write_text("{}")
+    # process 1 logs steps 10-30 over 200 s; process 2 resumes at step 20 an hour later and logs to step 40 in 300 s
+    stamps = [(1000.0, 10), (1100.0, 20), (1200.0, 30), (4800.0, 20), (5000.0, 40), (5100.0, 40)]
+    (run / "metrics.jsonl").write_text("".join(json.dumps({"kind": "train", "step": s, "time": t}) + "\n"
+                                               for t, s in stamps) + '{"kind": "tr')  # and a torn last line
+    out = tmp_path / "results" / "train_time.yaml"
+    subprocess.run([sys.executable, str(TRAIN_TIME), str(tmp_path / "runs"), "--out", str(out)], check=True)
+    got = yaml.safe_load(out.read_text())
+    assert got["bm2cp"] == {"hours": round(500 / 3600, 3), "processes": 2, "steps": 40, "source": "metrics.jsonl"}
+
+    _result(tmp_path / "results" / "bm2cp.yaml", (0.7, 0.6, 0.3))
+    _result(tmp_path / "results" / "late.yaml", (0.6, 0.5, 0.2))
+    text = _report(tmp_path / "results")
+    assert "| AP@0.7 | log2 values | log2 L0 (paper) | KiB / frame | train h | paper OPV2V |" in text
+    assert "| bm2cp | 70.00 | 60.00 | 30.00 | 0.00 | n/a | 0.0 | 0.14 | 11.13 / 83.72 / 63.17 |" in text
+    assert "| late | 60.00 | 50.00 | 20.00 | 0.00 | n/a | 0.0 | - |" in text  # no no_fusion run timed
+
+
+def test_train_time_reads_tensorboard_files_of_runs_without_stamps(tmp_path: Path) -> None:
+    from torch.utils.tensorboard import SummaryWriter
+
+    run = tmp_path / "old"
+    (run / "tensorboard").mkdir(parents=True)
+    (run / "config.yaml").write_text("{}")
+    (run / "metrics.jsonl").write_text('{"kind": "train", "step": 10}\n')
+    for start in (0.0, 10_000.0):  # two processes, 60 s each
+        w = SummaryWriter(str(run / "tensorboard"), filename_suffix=f".{int(start)}")
+        for i in range(3):
+            w.add_scalar("train/loss", 1.0, 10 * (i + 1), walltime=start + 30 * i)
+        w.close()
+    out = subprocess.run([sys.executable, str(TRAIN_TIME), str(tmp_path)], check=True, capture_output=True,
+                         text=True)
+    assert yaml.safe_load(out.stdout)["old"] == {"hours": round(120 / 3600, 3), "processes": 2, "steps": 30,
+                                                 "source": "tensorboard"}

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import os
 import sys
+import time
 from pathlib import Path
 
 from tqdm import tqdm
@@ -55,7 +56,10 @@ class RunLog:
         if not self.enabled:
             return
         with open(self.metrics_path, "a") as f:
-            f.write(json.dumps({"kind": kind, "step": step, "epoch": epoch, **values}) + "\n")
+            # time: Unix seconds, so that a run's wall-clock training time can be read back
+            # (experiments/train_time.py), across resumed processes too.
+            f.write(json.dumps({"kind": kind, "step": step, "epoch": epoch, "time": round(time.time(), 1),
+                                **values}) + "\n")
         if self.tb is not None:
             for key, value in values.items():
                 self.tb.add_scalar(f"{kind}/{key}", value, step)

@@ -1,0 +1,15 @@
+bm2cp:
+  hours: 1.484
+  processes: 1
+  steps: 1440
+  source: tensorboard
+bm2cp_modal_equal:
+  hours: 0.996
+  processes: 1
+  steps: 1440
+  source: tensorboard
+bm2cp_modal_none:
+  hours: 1.037
+  processes: 1
+  steps: 1440
+  source: tensorboard

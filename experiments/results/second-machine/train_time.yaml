@@ -1,0 +1,40 @@
+attention:
+  hours: 1.693
+  processes: 1
+  steps: 2880
+  source: tensorboard
+bm2cp:
+  hours: 2.632
+  processes: 1
+  steps: 2880
+  source: tensorboard
+concat:
+  hours: 1.427
+  processes: 1
+  steps: 2880
+  source: tensorboard
+disconet:
+  hours: 1.724
+  processes: 1
+  steps: 2880
+  source: tensorboard
+early:
+  hours: 0.472
+  processes: 1
+  steps: 2880
+  source: tensorboard
+max:
+  hours: 0.377
+  processes: 1
+  steps: 2880
+  source: tensorboard
+when2com:
+  hours: 1.889
+  processes: 1
+  steps: 2880
+  source: tensorboard
+where2comm:
+  hours: 1.314
+  processes: 2
+  steps: 2880
+  source: tensorboard
