@@ -5,6 +5,12 @@ Only switches that need no new learned weights are allowed, since the checkpoint
 - ``no_fusion``: any model; only each sample's ego is encoded and detected, nothing is sent.
 - ``late``: any model; every agent detects alone with the trained backbone and head, collaborators send
   boxes, the ego merges them by NMS.
+
+  For both, an intermediate-fusion model's maps pass through its trained collaborative fusion with the agent
+  alone before the head (:func:`~bm2cp.models.collaboration.fuse_alone`): its head was trained on fused maps
+  (an attention fusion's projections and normalisation are not the identity on one agent), and skipping the
+  fusion measured 13.50 AP@0.5 for the lite attention weights on the opv2v-lite test split, against 71.6 for
+  BM2CP with ``--max-agents 1``.
 - ``early``: LiDAR-only models; collaborators send raw points cropped to the ego range and the ego detects
   on the merged cloud.
 - ``max``: intermediate-fusion models; the trained collaborative fusion is replaced by F-Cooper's
@@ -27,7 +33,7 @@ from bm2cp.models.collaboration import (
 from bm2cp.models.fusion.attention import AttentionFusion
 from bm2cp.models.fusion.collab import ConcatFusion, MaxFusion
 
-_NEW: dict[str, Callable[[], Collaboration]] = {"no_fusion": NoCollaboration, "late": LateFusion,
+_NEW: dict[str, Callable[..., Collaboration]] = {"no_fusion": NoCollaboration, "late": LateFusion,
                                                 "early": EarlyFusion}
 SWITCHES = (*_NEW, "max")
 # Intermediate fusions a name may keep (``--fusion attention`` on an attention model changes nothing).
@@ -49,8 +55,11 @@ def switch_fusion(model: nn.Module, name: str, *, model_name: str) -> str:
         raise ConfigError(f"--fusion {name}: model {model_name!r} has no switchable collaboration strategy")
     before = current_strategy(model)
     if name in _NEW:
+        kwargs = {}
+        if name != "early" and isinstance(collaboration, FeatureFusion):
+            kwargs = {"alone": collaboration.fusion}
         try:
-            model.set_collaboration(_NEW[name]())
+            model.set_collaboration(_NEW[name](**kwargs))
         except ValueError as exc:
             raise ConfigError(f"--fusion {name}: model {model_name!r}: {exc}") from None
         return f"{before} -> {name}"

@@ -11,6 +11,9 @@ may be fewer than those sent (lost, late or rejected). ``CollaborativeDetector.f
   cloud once (LiDAR only).
 - :class:`LateFusion`: every agent detects alone; collaborators send boxes, the ego merges them by NMS.
   Training is single-agent: each agent's head is supervised with the sample's GT moved into its own frame.
+  Both take an optional ``alone`` fusion: the trained collaborative fusion of an intermediate-fusion model,
+  applied to each agent's map by itself (:func:`fuse_alone`) before its head, since that head was trained on
+  fused maps (``bm2cp eval --fusion late`` / ``no_fusion`` on such a model).
 - :class:`FeatureFusion`: intermediate fusion; ``communication`` picks the sent BEV cells, the ego warps what it
   received into its frame and ``fusion`` merges it before the head. A fusion with ``needs_context`` also gets
   each agent's type and delay and the communication's per-agent weights. A communication that needs confidence
@@ -95,7 +98,37 @@ def _of_kind(messages: list[list[Message]], kinds: tuple[str, ...]) -> list[list
     return [[m for m in msgs if m.kind in kinds] for msgs in messages]
 
 
-class NoCollaboration(Collaboration):
+def fuse_alone(fusion: CollabFusion, bev: torch.Tensor, *, is_infrastructure: torch.Tensor) -> torch.Tensor:
+    """(A, C, H, W) maps -> (A, C, H, W): each agent's map fused by ``fusion`` with itself alone, i.e. what the
+    head of an intermediate-fusion model reads wherever an ego fuses nothing. A fusion that needs context gets
+    each agent's type (``is_infrastructure``, (A,) bool), no delay (an agent's data is current to itself) and
+    weight 1 (a softmax over one agent)."""
+    a = bev.shape[0]
+    alone = torch.ones(a, dtype=torch.long, device=bev.device)
+    context = {} if not fusion.needs_context else {"context": AgentContext(
+        is_infrastructure=is_infrastructure, time_delay=torch.zeros(a, dtype=torch.long, device=bev.device),
+        agent_weights=bev.new_ones(a))}
+    return fusion(bev, bev.new_ones((a, 1) + tuple(bev.shape[2:])), alone, **context)
+
+
+class _Alone(Collaboration):
+    """A strategy whose agents detect alone; ``alone``: the trained fusion their maps pass through first."""
+
+    def __init__(self, *, alone: CollabFusion | None = None) -> None:
+        self.alone = alone
+
+    def parts(self) -> dict[str, nn.Module]:
+        return {} if self.alone is None else {"fusion": self.alone}
+
+    def _own_maps(self, detector, feats: AgentFeatures, is_infrastructure: torch.Tensor) -> AgentFeatures:
+        """Each agent's map as its head reads it: fused alone (if ``alone``), then the ego backbone (the
+        identity unless fusing before it)."""
+        if self.alone is not None:
+            feats = replace(feats, bev=fuse_alone(self.alone, feats.bev, is_infrastructure=is_infrastructure))
+        return detector.ego_backbone(feats)
+
+
+class NoCollaboration(_Alone):
     name = "no_fusion"
 
     def transmit(self, detector: CollaborativeDetector, batch: Batch, *, received_depth=None) -> Transmission:
@@ -104,7 +137,8 @@ class NoCollaboration(Collaboration):
         return Transmission(messages=[[] for _ in range(batch.batch_size)], features=feats, camera=cam)
 
     def receive(self, detector, batch, sent, messages) -> ModelOutput:
-        feats = detector.ego_backbone(sent.features)  # the identity unless fusing before it
+        egos = sample_offsets(batch.record_len)
+        feats = self._own_maps(detector, sent.features, batch.is_infrastructure[egos])
         return ModelOutput(head=detector.head(feats.bev, feats.grid), messages=messages, camera=sent.camera)
 
 
@@ -127,12 +161,12 @@ class EarlyFusion(Collaboration):
         return ModelOutput(head=detector.head(feats.bev, feats.grid), messages=messages)
 
 
-class LateFusion(Collaboration):
+class LateFusion(_Alone):
     name = "late"
 
     def transmit(self, detector, batch, *, received_depth=None) -> Transmission:
         feats, cam = detector.encode(batch.points, batch, received_depth=received_depth)
-        feats = detector.ego_backbone(feats)  # every agent detects alone, as its own ego
+        feats = self._own_maps(detector, feats, batch.is_infrastructure)  # every agent detects as its own ego
         agent_head = detector.head(feats.bev, feats.grid)
         ego_rows = set(sample_offsets(batch.record_len))
         valid = feats.valid.tolist()
@@ -197,6 +231,6 @@ class FeatureFusion(Collaboration):
         """The maps the confidence head reads: each agent's own, or fused with itself alone."""
         if self.confidence_input == "features":
             return bev
-        a = bev.shape[0]
-        alone = torch.ones(a, dtype=torch.long, device=bev.device)
-        return self.fusion(bev, bev.new_ones((a, 1) + tuple(bev.shape[2:])), alone)
+        # the constructor refuses a fusion that needs context here: the per-agent types are not passed in
+        return fuse_alone(self.fusion, bev, is_infrastructure=torch.zeros(bev.shape[0], dtype=torch.bool,
+                                                                          device=bev.device))
