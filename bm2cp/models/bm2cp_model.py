@@ -47,7 +47,8 @@ from bm2cp.models.zoo import anchor_head, bev_backbone, pillar_encoder, register
 
 # Table 3's rows, by the config names of their classes: the only place a name becomes a part.
 COLLAB_FUSIONS: dict[str, Callable[[BM2CPConfig, int], CollabFusion]] = {
-    "attention": lambda cfg, c: AttentionFusion(channels=c, heads=cfg.detector.fusion.attention_heads),
+    "attention": lambda cfg, c: AttentionFusion(channels=c, heads=cfg.detector.fusion.attention_heads,
+                                                temperature=cfg.detector.fusion.attention_temperature),
     "max": lambda cfg, c: MaxFusion(channels=c),
     "concat": lambda cfg, c: ConcatFusion(channels=c, bn_momentum=cfg.detector.bn_momentum),
 }

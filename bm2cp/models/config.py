@@ -240,9 +240,14 @@ class FusionConfig:
     pillar BEV features before the backbone, collaborators sending their non-empty pillars, then backbone and
     head on the fused ego map, as the original's voxel feature fusion (Chen et al. 2019, VFF: maxout over
     voxel features before the detection network). ``backbone``: over the post-ReLU backbone outputs, dense,
-    as OpenCOOD's re-implementation."""
+    as OpenCOOD's re-implementation.
+
+    ``attention_temperature``: the softmax temperature of the per-cell attention (attention, Where2comm,
+    BM2CP; 1 in training, as the field's). Below 1 at evaluation it sharpens the trained weights toward the
+    agent they prefer (``experiments/fusion_probe.py`` measures how much weight the ego keeps)."""
 
     attention_heads: int = 4
+    attention_temperature: float = 1.0
     fcooper_stage: FCooperStage = "pillars"
     v2vnet: V2VNetConfig = field(default_factory=V2VNetConfig)
     cobevt: CoBEVTConfig = field(default_factory=CoBEVTConfig)

@@ -146,7 +146,8 @@ def _dense(cfg: DetectorConfig) -> DenseCommunication:
 
 
 def _attention(cfg: DetectorConfig, channels: int) -> AttentionFusion:
-    return AttentionFusion(channels=channels, heads=cfg.fusion.attention_heads)
+    return AttentionFusion(channels=channels, heads=cfg.fusion.attention_heads,
+                           temperature=cfg.fusion.attention_temperature)
 
 
 def where2comm_communication(cfg: DetectorConfig) -> Where2commCommunication:

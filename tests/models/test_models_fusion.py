@@ -158,6 +158,27 @@ def test_attention_weights_do_not_depend_on_feature_scale():
     assert (w - 1 / 3).abs().mean() > 0.05  # and the weights at init are not uniform
 
 
+def test_attention_temperature_divides_the_logits():
+    """A temperature T turns softmax(l) into softmax(l / T): below 1 the preferred agent gains weight."""
+    torch.manual_seed(0)
+    att = CellAttention(channels=16, heads=4)
+    x = torch.relu(torch.randn(2, 3, 16, 4, 5))
+    mask = torch.ones(2, 3, 1, 4, 5)
+    mask[1, 2] = 0.0
+    logits, w = att.scores(x, mask)
+    att.temperature = 0.5
+    sharp_logits, sharp = att.scores(x, mask)
+    kept = torch.isfinite(logits)
+    assert torch.equal(kept, torch.isfinite(sharp_logits))
+    torch.testing.assert_close(sharp_logits[kept], 2 * logits[kept])
+    torch.testing.assert_close(sharp, torch.softmax(2 * logits, dim=1))
+    assert (sharp.amax(dim=1) >= w.amax(dim=1) - 1e-6).all()
+    with pytest.raises(ValueError, match="temperature"):
+        CellAttention(channels=16, heads=4, temperature=0.0)
+    model = build_model("attention", {**TINY, "fusion": {"attention_temperature": 0.25}})
+    assert model.fusion.attention.temperature == 0.25
+
+
 def routing_batch(seed: int, *, scale: float = 0.3, channels: int = 16, latent: int = 4, size: int = 6):
     """Agents (ego, informative, noise) at the same cells: the target is the first of a per-cell latent ``z``;
     the informative agent and the ego (more noisily) encode ``z``, the noise agent an independent latent, all

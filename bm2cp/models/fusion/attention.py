@@ -44,13 +44,16 @@ class CellAttention(nn.Module):
     ``forward(x, mask)``: ``x`` (B, A, C, H, W) agent maps in the ego frame with the ego at index 0, ``mask``
     (B, A, 1, H, W) > 0 where agent a holds data (the ego's must be all ones); returns (B, C, H, W).
     ``scores(x, mask)``: the (B, A, heads, H, W) logits (-inf where masked) and their softmax over agents.
+    ``temperature``: the logits are divided by it (1: scaled dot-product attention).
     """
 
-    def __init__(self, *, channels: int, heads: int = 4) -> None:
+    def __init__(self, *, channels: int, heads: int = 4, temperature: float = 1.0) -> None:
         super().__init__()
         if channels % heads:
             raise ValueError(f"channels {channels} must be divisible by heads {heads}")
-        self.channels, self.heads = channels, heads
+        if not temperature > 0:
+            raise ValueError(f"temperature must be > 0, got {temperature}")
+        self.channels, self.heads, self.temperature = channels, heads, float(temperature)
         self.q = nn.Conv2d(channels, channels, 1)
         self.k = nn.Conv2d(channels, channels, 1)
         self.v = nn.Conv2d(channels, channels, 1)
@@ -71,7 +74,7 @@ class CellAttention(nn.Module):
         normed = F.layer_norm(x, (c,), eps=NORM_EPS)
         q = self.linear(self.q, normed[..., 0, :]).view(*lead, 1, self.heads, d)
         k = self.linear(self.k, normed).view(*lead, a, self.heads, d)
-        logits = (q * k).sum(dim=-1) / math.sqrt(d)
+        logits = (q * k).sum(dim=-1) / (math.sqrt(d) * self.temperature)
         return logits.masked_fill(~keep[..., None], float("-inf"))
 
     def mix(self, x: torch.Tensor, keep: torch.Tensor) -> torch.Tensor:
@@ -100,10 +103,10 @@ class AttentionFusion(CollabFusion):
     gradient into the q / k projections, so skipping their attention computes the same values and gradients.
     """
 
-    def __init__(self, *, channels: int, heads: int = 4) -> None:
+    def __init__(self, *, channels: int, heads: int = 4, temperature: float = 1.0) -> None:
         super().__init__()
         self.out_channels = channels
-        self.attention = CellAttention(channels=channels, heads=heads)
+        self.attention = CellAttention(channels=channels, heads=heads, temperature=temperature)
 
     def forward(self, features: torch.Tensor, mask: torch.Tensor, record_len: torch.Tensor) -> torch.Tensor:
         a_tot, c, h, w = features.shape
