@@ -13,7 +13,10 @@ inside a GT box, averages over heads and cells:
 - the softmax weight on the ego, on the collaborators that see the box, and on the other collaborators, at
   the cells where some collaborator is held (elsewhere the ego's weight is exactly 1);
 - ``uniform``: the mean of 1 / (agents held at the cell), the weight every agent would get from a uniform
-  softmax.
+  softmax;
+- ``largest weight per head``: each head's largest weight over the agents, averaged: near 1 when every head
+  picks one agent (heads that pick different agents also average to a split), near ``uniform`` when they
+  mix.
 Boxes are grouped as in ``bm2cp.eval.visibility`` (ego only / ego and others / others only / nobody). Run::
 
     python experiments/fusion_probe.py runs/attention data.root=data/opv2v-lite --split validate --frames 40
@@ -36,8 +39,8 @@ from bm2cp.eval.visibility import GROUPS
 from bm2cp.geometry.boxes import points_in_boxes
 from bm2cp.models.fusion.attention import AttentionFusion
 
-COLUMNS = ("boxes", "cells", "held by a seeing collaborator (%)", "ego weight", "seeing collaborators' weight", "other collaborators' weight",
-           "uniform weight")
+COLUMNS = ("boxes", "cells", "held by a seeing collaborator (%)", "ego weight", "seeing collaborators' weight",
+           "other collaborators' weight", "uniform weight", "largest weight per head")
 
 
 def seen_by(sample, *, min_points: int) -> np.ndarray:
@@ -92,8 +95,9 @@ def main() -> int:
     fusion.register_forward_pre_hook(lambda mod, inp: seen_inputs.append((inp[0].detach(), inp[1].detach())))
     collate = builders.build_collate(cfg)
     pc_range = model.head.grid.pc_range  # the fused maps' grid (ego frame)
-    # per group: boxes, cells, sent cells, and over cells with a collaborator held: count, ego, seeing, other, uniform
-    acc = {g: np.zeros(8) for g in GROUPS}
+    # per group: boxes, cells, held cells, and over cells with a collaborator held: count, ego, seeing, other,
+    # uniform, largest per head
+    acc = {g: np.zeros(9) for g in GROUPS}
     frames = np.unique(np.linspace(0, len(dataset) - 1, min(args.frames, len(dataset))).round().astype(int))
     for i in frames.tolist():
         batch = collate([dataset[i]])
@@ -107,6 +111,7 @@ def main() -> int:
         a, _, h, w = x.shape
         with torch.no_grad():
             _, weights = fusion.attention.scores(x[None], mask[None])
+        peak = weights[0].amax(dim=0).mean(dim=0).reshape(h * w).numpy()  # (cells,) each head's largest, mean
         weights = weights[0].mean(dim=1).reshape(a, h * w).numpy()  # (A, cells), mean over heads
         held = (mask[:, 0] > 0).reshape(a, h * w).numpy()
         sees = seen_by(sample, min_points=args.min_points)
@@ -132,6 +137,7 @@ def main() -> int:
             r[5] += weights[seeing][:, c].sum()
             r[6] += weights[other][:, c].sum()
             r[7] += (1.0 / held[:, c].sum(0)).sum()
+            r[8] += peak[c].sum()
     print(f"{weights_file} on {args.split}, {len(frames)} frames spread over it (eval mode); weights are "
           "means over heads and over the box cells where some collaborator is held")
     print("| group | " + " | ".join(COLUMNS) + " |\n" + "|---" * (len(COLUMNS) + 1) + "|")
@@ -142,7 +148,7 @@ def main() -> int:
         n = max(r[3], 1)
         sent = 100 * r[2] / r[1] if g in ("ego and others", "others only") else float("nan")
         print(f"| {g} | {int(r[0])} | {int(r[1])} | {sent:.1f} | {r[4] / n:.3f} | {r[5] / n:.3f} | {r[6] / n:.3f} | "
-              f"{r[7] / n:.3f} |")
+              f"{r[7] / n:.3f} | {r[8] / n:.3f} |")
     return 0
 
 

@@ -1,4 +1,4 @@
-"""experiments/fusion_probe.py's geometry: which ego-grid cells lie in a GT box, and which agent sees a box."""
+"""experiments/fusion_probe.py and warped_late_probe.py: box cells, who sees a box, the warped-late strategy."""
 
 from __future__ import annotations
 
@@ -35,3 +35,36 @@ def test_seen_by_moves_collaborator_points_with_the_clean_pose() -> None:
         SimpleNamespace(points=in_box - [10.0, 0, 0, 0]),  # 6 points once moved to the ego frame
         SimpleNamespace(points=None)])
     assert probe.seen_by(sample, min_points=5).tolist() == [[False], [True], [False]]
+
+
+def test_warped_late_equals_late_when_every_collaborator_stands_at_the_ego() -> None:
+    """experiments/warped_late_probe.py: with identity poses the warp moves nothing, so decoding each warped map
+    alone gives late fusion's boxes."""
+    import sys
+
+    import torch
+
+    sys.path.insert(0, str(Path(__file__).resolve().parent / "models"))
+    from models_synth import TINY, make_batch, make_sample
+
+    from bm2cp.models.collaboration import LateFusion
+    from bm2cp.models.zoo import build_model
+
+    spec = importlib.util.spec_from_file_location(
+        "warped_late_probe", Path(__file__).resolve().parents[1] / "experiments" / "warped_late_probe.py")
+    warped = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(warped)
+    torch.manual_seed(0)
+    model = build_model("attention", dict(TINY)).eval()
+    model.head.score_threshold = 0.0  # an untrained head: keep its boxes, so that there are some to compare
+    batch = make_batch([make_sample(np.random.default_rng(0), num_agents=3, num_boxes=3)])
+    batch.to_ego[:] = torch.eye(4)
+    base = model.collaboration
+    got = {}
+    for name, strategy in (("warped", warped.WarpedLate(base)), ("late", LateFusion(alone=base.fusion))):
+        model.set_collaboration(strategy)
+        with torch.no_grad():
+            (got[name],) = model.postprocess(model(batch), batch)
+    assert len(got["late"].scores) > 0
+    torch.testing.assert_close(got["warped"].boxes, got["late"].boxes, rtol=1e-4, atol=1e-4)
+    torch.testing.assert_close(got["warped"].scores, got["late"].scores, rtol=1e-4, atol=1e-4)

@@ -1,0 +1,24 @@
+checkpoint: /work/runs/lite12/attention/checkpoints/step-00002880/model.safetensors
+model: attention
+checkpoint_epoch: 12
+checkpoint_step: 2880
+dataset: /work/data/opv2v-lite
+split: validate
+collaboration: features/AttentionFusion
+noise_xy_std: 0.0
+noise_yaw_std_deg: 0.0
+sensors: ego=both,nearby=both
+max_agents: 5
+max_cameras: null
+comm_range: 70.0
+pose_correction: false
+iou_thresholds: [0.3, 0.5, 0.7]
+ap: {'0.3': 0.845451899520965, '0.5': 0.7848132234896681, '0.7': 0.43302127657257516}
+recall: {'0.3': 0.869702434625789, '0.5': 0.8146979260595131, '0.7': 0.539224526600541}
+true_positives: {'0.3': 1929, '0.5': 1807, '0.7': 1196}
+sort_order: global
+num_frames: 120
+num_gt: 2218
+num_detections: 2325
+communication: {frames: 120, mean_elements: 1310720.0, mean_bytes: 5242880.0, log2_volume: 20.32192809488736, mean_nonzero: 874854.7083333334,
+  log2_l0: 19.738683915414168, mean_value_elements: 1310720.0, log2_value_elements: 20.32192809488736}
