@@ -4,7 +4,8 @@ Three ways to use the same trained weights of an intermediate-fusion model, AP o
 - ``fused``: as trained (each collaborator's map warped into the ego frame, fused over agents, the ego's head);
 - ``warped-late``: each agent's map warped into the ego frame and decoded by the head *alone* (through the
   trained fusion with that agent only, :func:`~bm2cp.models.collaboration.fuse_alone`), the boxes of all
-  agents merged by rotated NMS as late fusion merges them;
+  agents merged by rotated NMS as late fusion merges them (a collaborator's boxes only where it holds the
+  centre cell: elsewhere its warped map is zeros, which the fusion masks out);
 - ``late``: each agent's own map decoded in its own frame, boxes moved to the ego frame and merged
   (``bm2cp eval RUN --fusion late``).
 ``late`` against ``warped-late`` is the cost of the warp (features resampled on the ego grid and decoded there
@@ -32,8 +33,18 @@ from bm2cp.eval.evaluator import DetectionEvaluator
 from bm2cp.models.collaboration import Collaboration, FeatureFusion, LateFusion, fuse_alone
 from bm2cp.models.comm.exchange import boxes_messages
 from bm2cp.models.comm.receive import receive_bev
-from bm2cp.models.parts import ModelOutput, sample_offsets
+from bm2cp.models.parts import Detections, ModelOutput, sample_offsets
 from bm2cp.models.select import select_head
+
+
+def held_only(d: Detections, held: torch.Tensor, grid) -> Detections:
+    """The boxes whose centre cell (on ``grid``, ego frame) the agent holds (``held`` (ny, nx) > 0): outside
+    its view and its sent cells a warped map is zeros, which the fusion masks out and a head never sees."""
+    x0, y0 = grid.pc_range[0], grid.pc_range[1]
+    ix = ((d.boxes[:, 0] - x0) / grid.voxel_size[0]).floor().long().clamp(0, held.shape[1] - 1)
+    iy = ((d.boxes[:, 1] - y0) / grid.voxel_size[1]).floor().long().clamp(0, held.shape[0] - 1)
+    keep = held[iy, ix] > 0
+    return Detections(boxes=d.boxes[keep], scores=d.scores[keep])
 
 
 class WarpedLate(Collaboration):
@@ -52,15 +63,16 @@ class WarpedLate(Collaboration):
 
     def receive(self, detector, batch, sent, messages) -> ModelOutput:
         bev = [[m for m in msgs if m.kind == "bev"] for msgs in messages]
-        maps, _ = receive_bev(sent.features, replace(sent.comm, messages=bev), batch.record_len)
+        maps, mask = receive_bev(sent.features, replace(sent.comm, messages=bev), batch.record_len)
         alone = fuse_alone(self.base.fusion, maps, is_infrastructure=batch.is_infrastructure)
-        agent_head = detector.head(alone, sent.features.grid)
+        grid = sent.features.grid
+        agent_head = detector.head(alone, grid)
         egos = set(sample_offsets(batch.record_len))
         valid = sent.features.valid.tolist()
         others = [i for i in range(len(valid)) if i not in egos and valid[i]]
         dets = [None] * len(valid)
         for i, d in zip(others, detector.head.decode(select_head(agent_head, others)) if others else []):
-            dets[i] = d
+            dets[i] = held_only(d, mask[i, 0], grid)
         identity = torch.eye(4, dtype=batch.to_ego.dtype).expand(len(valid), 4, 4)  # boxes already in the ego frame
         return ModelOutput(head=None, agent_head=agent_head, messages=boxes_messages(dets, batch.record_len, identity))
 
