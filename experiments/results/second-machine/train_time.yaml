@@ -8,6 +8,11 @@ bm2cp:
   processes: 1
   steps: 2880
   source: tensorboard
+bm2cp_dropout:
+  hours: 2.068
+  processes: 2
+  steps: 2880
+  source: tensorboard
 concat:
   hours: 1.427
   processes: 1
