@@ -13,3 +13,13 @@ bm2cp_modal_none:
   processes: 1
   steps: 1440
   source: tensorboard
+bm2cp_depth_none:
+  hours: 1.107
+  processes: 2
+  steps: 1440
+  source: tensorboard
+bm2cp_depth_ego:
+  hours: 0.996
+  processes: 1
+  steps: 1440
+  source: tensorboard
