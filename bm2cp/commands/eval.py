@@ -38,7 +38,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--split", default=None, help="split to evaluate (default: the config's test split)")
     parser.add_argument("--fusion", default=None, metavar="NAME",
                         help="evaluate with another collaboration strategy: no_fusion, late, early (LiDAR-only "
-                        "models), max (intermediate-fusion models)")
+                        "models), max (intermediate-fusion models); no_fusion and late on an intermediate-fusion "
+                        "model pass each agent's map through its trained fusion alone")
     parser.add_argument("--pose-correction", action="store_true",
                         help="BM2CP-robust: correct the shared poses with an agent-object pose graph on each "
                         "agent's own detections before collaborating (any collaborating model; training-free)")
