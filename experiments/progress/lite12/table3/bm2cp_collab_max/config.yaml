@@ -35,14 +35,11 @@ data:
   resize_size:
   - 192
   - 256
-  sensor_dropout:
-    lidar_prob: 0.1
-    camera_prob: 0.1
-    include_ego: true
+  sensor_dropout: null
   num_workers: 0
   max_frames: null
 model:
-  name: bm2cp
+  name: bm2cp_collab_max
   params:
     scale: lite
     bn_momentum: 0.1
@@ -200,7 +197,7 @@ model:
       normal_threshold: 0.5
       no_hybrid_threshold: 0.5
     collab:
-      strategy: attention
+      strategy: max
   init_from: ''
 optim:
   lr: 0.002
@@ -215,7 +212,7 @@ optim:
   gamma: 0.1
   warmup_epochs: 0.5
   min_lr_factor: 0.01
-  epochs: 12
+  epochs: 6
   batch_size: 2
   grad_clip: 10.0
 eval:
@@ -225,7 +222,7 @@ eval:
   - 0.7
   global_sort: true
 run:
-  out_dir: /work/runs/lite12/bm2cp_dropout
+  out_dir: /work/runs/lite12/table3/bm2cp_collab_max
   seed: 0
   device: auto
   log_interval: 10

@@ -39,7 +39,7 @@ data:
   num_workers: 0
   max_frames: null
 model:
-  name: bm2cp_depth_none
+  name: bm2cp_collab_concat
   params:
     scale: lite
     bn_momentum: 0.1
@@ -177,7 +177,7 @@ model:
       blocks_per_stage: 1
       head_channels: 32
       z_range: null
-      depth_mode: none
+      depth_mode: all
       share_depth_with: all
       depth_loss_weight: 0.0
     modal:
@@ -197,7 +197,7 @@ model:
       normal_threshold: 0.5
       no_hybrid_threshold: 0.5
     collab:
-      strategy: attention
+      strategy: concat
   init_from: ''
 optim:
   lr: 0.002
@@ -222,7 +222,7 @@ eval:
   - 0.7
   global_sort: true
 run:
-  out_dir: /work/runs/lite12/table3/bm2cp_depth_none
+  out_dir: /work/runs/lite12/table3/bm2cp_collab_concat
   seed: 0
   device: auto
   log_interval: 10
