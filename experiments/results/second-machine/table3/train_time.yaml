@@ -23,3 +23,8 @@ bm2cp_depth_ego:
   processes: 1
   steps: 1440
   source: tensorboard
+bm2cp_collab_concat:
+  hours: 1.002
+  processes: 2
+  steps: 1440
+  source: tensorboard
