@@ -21,8 +21,6 @@ from pathlib import Path
 import torch
 
 from bm2cp.engine import builders
-from bm2cp.engine.checkpoint import load_model_weights, resolve_checkpoint
-from bm2cp.engine.experiment import load_experiment
 from bm2cp.errors import BM2CPError
 from bm2cp.models.comm.when2com import When2comCommunication
 
@@ -36,10 +34,7 @@ def main() -> int:
     args = ap.parse_args()
     torch.set_num_threads(1)
     try:
-        cfg = load_experiment(args.run / "config.yaml", [*args.overrides, "data.num_workers=0"])
-        model = builders.build_model(cfg)
-        weights_file, _ = resolve_checkpoint(args.run)  # the run's best checkpoint, else its last
-        load_model_weights(model, weights_file)
+        cfg, model, weights_file = builders.trained_model(args.run, [*args.overrides, "data.num_workers=0"])
     except BM2CPError as err:
         sys.exit(str(err))
     model.eval()

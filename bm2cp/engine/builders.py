@@ -123,3 +123,19 @@ def build_components(cfg: ExperimentConfig) -> Components:
         if cfg.data.val_split else None
     return Components(model=model, model_name=cfg.model.name, train_set=train_set, val_set=val_set,
                       collate=build_collate(cfg))
+
+
+def trained_model(run_dir, overrides: list[str]) -> tuple[ExperimentConfig, torch.nn.Module, Any]:
+    """A run folder's config (``config.yaml`` with ``overrides``) and its model with the run's best checkpoint,
+    else its last, loaded; returns ``(cfg, model, weights_file)``. Raises :class:`~bm2cp.errors.BM2CPError`
+    subclasses with one-line messages (for the experiment probes)."""
+    from pathlib import Path
+
+    from bm2cp.engine.checkpoint import load_model_weights, resolve_checkpoint
+    from bm2cp.engine.experiment import load_experiment
+
+    cfg = load_experiment(Path(run_dir) / "config.yaml", list(overrides))
+    model = build_model(cfg)
+    weights_file, _ = resolve_checkpoint(Path(run_dir))
+    load_model_weights(model, weights_file)
+    return cfg, model, weights_file
