@@ -23,16 +23,13 @@ from __future__ import annotations
 import abc
 import enum
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Sequence
+from typing import Sequence
 
 import torch
 from torch import nn
 
 from bm2cp.data.sample import Batch
 from bm2cp.geometry.grid import BEVGridSpec
-
-if TYPE_CHECKING:
-    from bm2cp.models.comm.message import Message
 from bm2cp.models.comm.message import Message
 
 
