@@ -4,9 +4,9 @@
 
 A run trained by one or more processes (``bm2cp train ... --resume`` after an interruption). Each process's time
 is the span of what it logged: the ``time`` stamps of its ``metrics.jsonl`` records (one run of consecutive
-stamps per process, split where the step goes back or the clock jumps by more than ``--gap`` seconds), or,
-for runs logged before those stamps existed, the first and last event of each TensorBoard file (one file per
-process). The sum over processes counts steps that a resumed process redid after its last checkpoint; it
+stamps per process, split where the step goes back or the clock jumps by more than ``--gap`` seconds), and,
+for the processes that logged before those stamps existed, the first and last event of each TensorBoard file
+(one file per process; a file whose steps are those of a stamped process is that process). The sum over processes counts steps that a resumed process redid after its last checkpoint; it
 leaves out each process's start-up before its first log line. Output: a YAML mapping, run name -> ``hours``,
 ``processes``, ``steps`` (the last step logged) and ``source``; runs without either record are listed as
 missing on stderr.
@@ -22,8 +22,12 @@ from pathlib import Path
 import yaml
 
 
-def spans_from_metrics(path: Path, *, gap: float) -> tuple[list[float], int] | None:
-    """Seconds of each process's logged span and the last step, from ``metrics.jsonl``'s ``time`` stamps."""
+#: One process's logged span: (last step, first and last wall time in s since the epoch).
+Span = tuple[int, float, float]
+
+
+def spans_from_metrics(path: Path, *, gap: float) -> list[Span]:
+    """Each process's logged span, from ``metrics.jsonl``'s ``time`` stamps (records without one are skipped)."""
     stamps: list[tuple[float, int]] = []
     for line in path.read_text(errors="replace").splitlines():
         try:
@@ -32,39 +36,46 @@ def spans_from_metrics(path: Path, *, gap: float) -> tuple[list[float], int] | N
             continue  # a torn last line
         if isinstance(r, dict) and isinstance(r.get("time"), (int, float)) and isinstance(r.get("step"), int):
             stamps.append((float(r["time"]), r["step"]))
-    if not stamps:
-        return None
-    spans, start = [], stamps[0][0]
-    for (t0, s0), (t1, s1) in zip(stamps, stamps[1:]):
-        if s1 < s0 or t1 - t0 > gap:  # a new process resumed from a checkpoint
-            spans.append(t0 - start)
-            start = t1
-    spans.append(stamps[-1][0] - start)
-    return spans, max(s for _, s in stamps)
+    spans: list[Span] = []
+    first = 0
+    for i in range(1, len(stamps) + 1):
+        if i == len(stamps) or stamps[i][1] < stamps[i - 1][1] or stamps[i][0] - stamps[i - 1][0] > gap:
+            # a new process resumed from a checkpoint (or the end)
+            part = stamps[first:i]
+            spans.append((max(s for _, s in part), part[0][0], part[-1][0]))
+            first = i
+    return spans
 
 
-def spans_from_tensorboard(folder: Path) -> tuple[list[float], int] | None:
-    """Seconds from the first to the last event of each TensorBoard file (one per process) and the last step."""
+def spans_from_tensorboard(folder: Path) -> list[Span]:
+    """Each TensorBoard file's span (one file per process): its last step, first and last event's wall time."""
     from tensorboard.backend.event_processing.event_file_loader import EventFileLoader
 
-    spans, last = [], 0
+    spans: list[Span] = []
     for f in sorted(folder.glob("events.out.tfevents.*")):
         events = [e for e in EventFileLoader(str(f)).Load() if e.HasField("summary")]
         if events:
-            spans.append(events[-1].wall_time - events[0].wall_time)
-            last = max(last, max(e.step for e in events))
-    return (spans, last) if spans else None
+            spans.append((max(e.step for e in events), events[0].wall_time, events[-1].wall_time))
+    return spans
+
+
+def _same_process(a: Span, b: Span) -> bool:
+    """Two records of one process: their wall-clock spans overlap (processes of one run never do)."""
+    return min(a[2], b[2]) >= max(a[1], b[1])
 
 
 def train_time(run: Path, *, gap: float) -> dict | None:
-    metrics = run / "metrics.jsonl"
-    got, source = (spans_from_metrics(metrics, gap=gap), "metrics.jsonl") if metrics.is_file() else (None, "")
-    if got is None and (run / "tensorboard").is_dir():
-        got, source = spans_from_tensorboard(run / "tensorboard"), "tensorboard"
-    if got is None:
+    """A run's processes: those of ``metrics.jsonl``'s stamps, plus the TensorBoard files of processes that
+    logged before the stamps existed (a run resumed across that change has both kinds)."""
+    metrics = spans_from_metrics(run / "metrics.jsonl", gap=gap) if (run / "metrics.jsonl").is_file() else []
+    board = spans_from_tensorboard(run / "tensorboard") if (run / "tensorboard").is_dir() else []
+    older = [b for b in board if not any(_same_process(b, m) for m in metrics)]
+    spans = metrics + older
+    if not spans:
         return None
-    spans, step = got
-    return {"hours": round(sum(spans) / 3600, 3), "processes": len(spans), "steps": step, "source": source}
+    source = "+".join(name for name, got in (("metrics.jsonl", metrics), ("tensorboard", older)) if got)
+    return {"hours": round(sum(s[2] - s[1] for s in spans) / 3600, 3), "processes": len(spans),
+            "steps": max(s[0] for s in spans), "source": source}
 
 
 def main(argv: list[str] | None = None) -> int:

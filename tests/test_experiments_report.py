@@ -139,3 +139,28 @@ def test_train_time_reads_tensorboard_files_of_runs_without_stamps(tmp_path: Pat
                          text=True)
     assert yaml.safe_load(out.stdout)["old"] == {"hours": round(120 / 3600, 3), "processes": 2, "steps": 30,
                                                  "source": "tensorboard"}
+
+
+def test_train_time_adds_the_tensorboard_files_of_processes_before_the_stamps(tmp_path: Path) -> None:
+    import json
+
+    from torch.utils.tensorboard import SummaryWriter
+
+    run = tmp_path / "mixed"
+    (run / "tensorboard").mkdir(parents=True)
+    (run / "config.yaml").write_text("{}")
+    # process 1 (no stamps yet) logs steps 10-340 from t=0 to 600 s; it is killed after its checkpoint at 240.
+    # Process 2 resumes at 250 from t=10000 and stamps its records; it writes its own TensorBoard file too.
+    lines = [{"kind": "train", "step": s} for s in range(10, 341, 10)]
+    lines += [{"kind": "train", "step": s, "time": 10_000.0 + 3 * (s - 250)} for s in range(250, 411, 10)]
+    (run / "metrics.jsonl").write_text("".join(json.dumps(r) + "\n" for r in lines))
+    for start, steps in ((0.0, range(10, 341, 10)), (10_000.0, range(250, 411, 10))):
+        w = SummaryWriter(str(run / "tensorboard"), filename_suffix=f".{int(start)}")
+        for i, s in enumerate(steps):
+            w.add_scalar("train/loss", 1.0, s, walltime=start + (600.0 / 33 if start == 0 else 3 * 10) * i)
+        w.close()
+    out = subprocess.run([sys.executable, str(TRAIN_TIME), str(tmp_path)], check=True, capture_output=True,
+                         text=True)
+    # 600 s of the first process's file + 480 s of the second's stamps; its file is not counted twice
+    assert yaml.safe_load(out.stdout)["mixed"] == {"hours": round(1080 / 3600, 3), "processes": 2, "steps": 410,
+                                                   "source": "metrics.jsonl+tensorboard"}

@@ -23,6 +23,11 @@ bm2cp_depth_ego:
   processes: 1
   steps: 1440
   source: tensorboard
+bm2cp_collab_max:
+  hours: 1.016
+  processes: 2
+  steps: 1440
+  source: metrics.jsonl+tensorboard
 bm2cp_collab_concat:
   hours: 1.002
   processes: 2
