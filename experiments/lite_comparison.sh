@@ -120,6 +120,8 @@ for n in 0.2 0.4 0.6; do
   done
   [ -f "$R/noise/where2comm-$W2C-$n.yaml" ] || $BM2CP eval "$RUNS/where2comm" --split test --noise-std "$n" \
     "model.params.comm.threshold=$W2C" --out "$R/noise/where2comm-$W2C-$n.yaml" > /dev/null
+done
+for n in 0 0.2 0.4 0.6; do  # BM2CP-robust, at 0 too: what the correction costs when the shared poses are exact
   [ -f "$R/robust/bm2cp-$n.yaml" ] || $BM2CP eval "$RUNS/bm2cp" --split test --noise-std "$n" --pose-correction \
     --out "$R/robust/bm2cp-$n.yaml" > /dev/null
 done

@@ -8,7 +8,7 @@ method and ``late.yaml``; ``bm2cp_sendall.yaml``; ``where2comm_sweep/`` and ``bm
 ``bm2cp_dropout.yaml`` and ``table2_dropout/ego=<s>,nearby=<s>.yaml`` (BM2CP trained with sensor drop-out);
 ``table3/<variant>.yaml`` (the ablations at their common schedule); ``agents/<n>.yaml``; ``cameras/<n>.yaml``;
 ``depth_eval/<mode>.yaml``; ``train_time.yaml`` and ``table3/train_time.yaml`` (``train_time.py``); ``noise/<m>-<std>.yaml``,
-``noise/where2comm-<threshold>-<std>.yaml``; ``robust/<m>-<std>.yaml`` and ``robust/bm2cp-all-<std>.yaml``
+``noise/where2comm-<threshold>-<std>.yaml``; ``robust/<m>-<std>.yaml`` and ``robust/bm2cp-all-<std>.yaml`` (std 0 too)
 (``--pose-correction`` runs). AP is in percent; "log2 L0" is the paper's Comm (Sec. 4.1: log2 of the non-zero
 feature values a frame's collaborators send to the ego, ``communication.log2_l0``); "log2 values" counts every
 sent feature value, zeros included (``log2_value_elements``); KiB counts everything sent to the ego. Results
@@ -194,11 +194,11 @@ def main(argv: list[str]) -> int:
     print("\n## Localization noise (AP@0.5 / AP@0.7; std in m on x, y and in degrees on yaw)\n")
     print("| model | 0 | " + " | ".join(NOISE) + " |\n|---|---|" + "---|" * len(NOISE))
     lines = [("attention", "attention.yaml", "noise/attention-{}.yaml"),
-             ("attention + pose correction", None, "robust/attention-{}.yaml"),
+             ("attention + pose correction", "robust/attention-0.yaml", "robust/attention-{}.yaml"),
              (f"where2comm, threshold {w2c}", f"where2comm_sweep/test-{w2c}.yaml", f"noise/where2comm-{w2c}-{{}}.yaml"),
              ("bm2cp", "bm2cp.yaml", "noise/bm2cp-{}.yaml"),
-             ("bm2cp-robust (LiDAR-only boxes)", None, "robust/bm2cp-{}.yaml"),
-             ("bm2cp-robust (boxes from all sensors)", None, "robust/bm2cp-all-{}.yaml")]
+             ("bm2cp-robust (LiDAR-only boxes)", "robust/bm2cp-0.yaml", "robust/bm2cp-{}.yaml"),
+             ("bm2cp-robust (boxes from all sensors)", "robust/bm2cp-all-0.yaml", "robust/bm2cp-all-{}.yaml")]
     errors = []
     for label, clean, pattern in lines:
         cells = []
