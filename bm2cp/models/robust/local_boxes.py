@@ -47,14 +47,13 @@ class LocalBoxesConfig:
             low-score boxes help: the robust loss and the mutual association absorb the false ones).
         floor_xy_std, floor_yaw_std: smallest std (m, rad) of a box's x / y and yaw.
 
-    The defaults were chosen by the pose error on 24 simulated ``opv2v-lite`` test frames (seed 2023) with
-    2-epoch lite where2comm and bm2cp weights at noise 0.6 m / 0.6 deg; their single-agent boxes are off by about
-    0.5-1 m, hence floors well above a converged detector's error.
+    ``floor_xy_std`` 0.25 m was chosen with the pose graph's prior on validation frames (see
+    :class:`~bm2cp.models.robust.pose_graph.PoseGraphConfig`); ``floor_yaw_std`` (5 deg) was not probed.
     """
 
     sensors: str = "lidar"
     min_score: float = 0.0
-    floor_xy_std: float = 0.5
+    floor_xy_std: float = 0.25
     floor_yaw_std: float = math.radians(5.0)
 
     def __post_init__(self) -> None:

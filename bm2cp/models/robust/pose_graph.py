@@ -46,8 +46,12 @@ class PoseGraphConfig:
     Attributes:
         match_distance: metres; boxes of two agents further apart (ego frame, shared poses) are never one object.
         loss, loss_scale: scipy robust loss and its scale in whitened units (1 = one standard deviation).
-        prior_xy_std, prior_yaw_std: std (m, rad) of the prior of each agent toward its shared pose (a heading
-            from GNSS / INS is good to about a degree, which boxes a metre off cannot beat over tens of metres).
+        prior_xy_std, prior_yaw_std: std (m, rad) of the prior of each agent toward its shared pose. 0.25 m and
+            0.5 deg (with the boxes' floor ``LocalBoxesConfig.floor_xy_std`` 0.25 m) gave the smallest mean pose
+            error over shared-pose noise 0 / 0.2 / 0.4 / 0.6 (m and deg) among priors 0.25-1 m, 0.5-2 deg and
+            floors 0.25-1 m, on 40 opv2v-lite validation frames with the 12-epoch BM2CP weights
+            (``experiments/pose_prior_probe.py``): a looser prior lets the boxes, about 0.25 m off each, move an
+            exactly shared pose as far.
         min_shared_objects: an agent with fewer objects seen by another agent too keeps its shared pose.
         max_evaluations: cap on residual evaluations of the solver (per round).
         rounds: association + optimisation rounds (1 = CoAlign's single pass).
@@ -56,8 +60,8 @@ class PoseGraphConfig:
     match_distance: float = 3.0
     loss: str = "cauchy"
     loss_scale: float = 2.0
-    prior_xy_std: float = 1.0
-    prior_yaw_std: float = math.radians(1.0)
+    prior_xy_std: float = 0.25
+    prior_yaw_std: float = math.radians(0.5)
     min_shared_objects: int = 3
     max_evaluations: int = 200
     rounds: int = 2

@@ -14,14 +14,14 @@ comm_range: 70.0
 pose_correction: true
 pose_boxes: lidar
 iou_thresholds: [0.3, 0.5, 0.7]
-ap: {'0.3': 0.887151548525091, '0.5': 0.7805921927808512, '0.7': 0.37731119319637396}
-recall: {'0.3': 0.9183178325919935, '0.5': 0.8285483218762636, '0.7': 0.49656287909421754}
-true_positives: {'0.3': 2271, '0.5': 2049, '0.7': 1228}
+ap: {'0.3': 0.8931087276347033, '0.5': 0.7848414751415478, '0.7': 0.38267767041375317}
+recall: {'0.3': 0.9235746057420138, '0.5': 0.8329963606955115, '0.7': 0.5022240194096239}
+true_positives: {'0.3': 2284, '0.5': 2060, '0.7': 1242}
 sort_order: global
 num_frames: 160
 num_gt: 2473
-num_detections: 2800
-communication: {frames: 160, mean_elements: 201567.3, mean_bytes: 817197.075, log2_volume: 17.620902085723596, mean_nonzero: 103766.8,
-  log2_l0: 16.662985404289678, mean_value_elements: 193640.4, log2_value_elements: 17.563020453904283}
-pose_errors: {collaborators: 320, xy_error_before_m: 0.7545065109075774, yaw_error_before_deg: 0.48466428493119257, xy_error_after_m: 0.3187627326491128,
-  yaw_error_after_deg: 0.3521174657895362}
+num_detections: 2812
+communication: {frames: 160, mean_elements: 201557.225, mean_bytes: 817152.29375, log2_volume: 17.62082997325393, mean_nonzero: 103767.3,
+  log2_l0: 16.662992355894456, mean_value_elements: 193639.2, log2_value_elements: 17.56301151341762}
+pose_errors: {collaborators: 320, xy_error_before_m: 0.7545065109075774, yaw_error_before_deg: 0.48466428493119257, xy_error_after_m: 0.29892754303050395,
+  yaw_error_after_deg: 0.3148435222288726}
