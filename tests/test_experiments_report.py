@@ -37,6 +37,7 @@ def test_report_rows_chosen_point_and_missing(tmp_path: Path) -> None:
     _result(tmp_path / "robust/bm2cp-0.6.yaml", (0.7, 0.55, 0.25), noise_xy_std=0.6,
             pose_errors={"xy_error_before_m": 0.75, "xy_error_after_m": 0.4, "yaw_error_before_deg": 0.5,
                          "yaw_error_after_deg": 0.3})
+    _result(tmp_path / "robust/bm2cp-0.yaml", (0.7, 0.59, 0.29))  # the correction with exact poses
 
     text = _report(tmp_path)
     assert "| AP@0.7 | log2 values | log2 L0 (paper) | KiB / frame |" in text
@@ -45,7 +46,7 @@ def test_report_rows_chosen_point_and_missing(tmp_path: Path) -> None:
     assert "| where2comm, threshold 0.05 (chosen on validation) | 60.00 | 50.00 | 20.00 | 20.00 | 19.00 | 100.0 |" in text
     assert "| 0.05 * | 60.00 | 50.00 | 20.00 | 20.00 | 19.00 | 100.0 | 49.50 |" in text
     assert "| 0.1 | 60.00 | 50.00 | 20.00 | 20.00 | 19.00 | 100.0 | 40.00 |" in text
-    assert "| bm2cp-robust (LiDAR-only boxes) |  |  |  | 55.00 / 25.00 |" in text
+    assert "| bm2cp-robust (LiDAR-only boxes) | 59.00 / 29.00 |  |  | 55.00 / 25.00 |" in text
     assert "| bm2cp-robust (LiDAR-only boxes) | 0.6 | 0.750 -> 0.400 | 0.500 -> 0.300 |" in text
     assert "Not found:" in text and "attention.yaml" in text
 
