@@ -165,3 +165,15 @@ def test_train_time_adds_the_tensorboard_files_of_processes_before_the_stamps(tm
     # 600 s of the first process's file + 480 s of the second's stamps; its file is not counted twice
     assert yaml.safe_load(out.stdout)["mixed"] == {"hours": round(1080 / 3600, 3), "processes": 2, "steps": 410,
                                                    "source": "metrics.jsonl+tensorboard"}
+
+
+def test_sweep_sets_every_repeated_key_to_the_value() -> None:
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("comm_sweep", SWEEP)
+    sweep = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(sweep)
+    keys = ["model.params.preference.hybrid_threshold", "model.params.preference.camera_threshold"]
+    cmd = sweep.eval_command("bm2cp", Path("runs/bm2cp"), "validate", keys, "0.7", ["data.root=d"], Path("o.yaml"))
+    assert cmd == ["bm2cp", "eval", "runs/bm2cp", "--split", "validate", f"{keys[0]}=0.7", f"{keys[1]}=0.7",
+                   "data.root=d", "--out", "o.yaml"]
