@@ -3,7 +3,7 @@
     .venv/bin/python experiments/lite_report.py runs/lite/results > report.md
 
 Reads (each optional; a missing file is left out of its table and listed at the end): ``<m>.yaml`` for every
-method and ``late.yaml``; ``bm2cp_sendall.yaml``; ``where2comm_sweep/`` and ``bm2cp_sweep/``
+method and ``late.yaml``; ``bm2cp_sendall.yaml``; ``where2comm_sweep/``, ``bm2cp_sweep/`` and ``bm2cp_sweep_all/``
 (``validate-<v>.yaml``, ``test-<v>.yaml``, ``chosen.yaml``); ``table2/ego=<s>,nearby=<s>.yaml``;
 ``bm2cp_dropout.yaml`` and ``table2_dropout/ego=<s>,nearby=<s>.yaml`` (BM2CP trained with sensor drop-out);
 ``table3/<variant>.yaml`` (the ablations at their common schedule); ``agents/<n>.yaml``; ``cameras/<n>.yaml``;
@@ -124,6 +124,7 @@ def main(argv: list[str]) -> int:
     res = Results(Path(argv[0]))
     w2c_rows, w2c = sweep(res, "where2comm_sweep")
     b2c_rows, b2c = sweep(res, "bm2cp_sweep")
+    all_rows, _ = sweep(res, "bm2cp_sweep_all")
 
     times = res.get("train_time.yaml") or {}
     hours = functools.partial(train_hours, times)
@@ -151,7 +152,9 @@ def main(argv: list[str]) -> int:
                       hours(m) + " - | - |"))
 
     for title, rows in (("Where2comm threshold sweep", w2c_rows),
-                        ("BM2CP hybrid-cell threshold sweep (`model.params.preference.hybrid_threshold`)", b2c_rows)):
+                        ("BM2CP hybrid-cell threshold sweep (`model.params.preference.hybrid_threshold`)", b2c_rows),
+                        ("BM2CP, every preference threshold set to the value (hybrid, LiDAR, camera, normal and "
+                         "no-hybrid; its bandwidth curve below the paper's thresholds)", all_rows)):
         if rows:
             print(f"\n## {title}\n\n* = chosen on validation (largest value within 1 AP@0.5 point of the best).\n")
             print(header("value", ("val AP@0.5",)))
