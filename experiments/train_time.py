@@ -6,8 +6,9 @@ A run trained by one or more processes (``bm2cp train ... --resume`` after an in
 is the span of what it logged: the ``time`` stamps of its ``metrics.jsonl`` records (one run of consecutive
 stamps per process, split where the step goes back or the clock jumps by more than ``--gap`` seconds), and,
 for the processes that logged before those stamps existed, the first and last event of each TensorBoard file
-(one file per process; a file whose steps are those of a stamped process is that process). The sum over processes counts steps that a resumed process redid after its last checkpoint; it
-leaves out each process's start-up before its first log line. Output: a YAML mapping, run name -> ``hours``,
+(one file per process; a file whose wall-clock span overlaps a stamped process's is that process). The sum
+over processes counts steps that a resumed process redid after its last checkpoint; it leaves out each
+process's start-up before its first log line. Output: a YAML mapping, run name -> ``hours``,
 ``processes``, ``steps`` (the last step logged) and ``source``; runs without either record are listed as
 missing on stderr.
 """
