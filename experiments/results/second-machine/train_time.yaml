@@ -43,3 +43,8 @@ where2comm:
   processes: 2
   steps: 2880
   source: tensorboard
+v2vnet:
+  hours: 1.857
+  processes: 2
+  steps: 2880
+  source: metrics.jsonl+tensorboard
