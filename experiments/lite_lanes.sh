@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The 12-epoch lite trainings of the README's tables, in two lanes (one CPU thread each), resumable across
 # sessions on fresh machines:
-#   - restores the unfinished runs committed in experiments/progress/lite12/<method>/ (a run's newest complete
-#     checkpoint, its config and metrics) into RUNS_DIR, unless RUNS_DIR already has a newer checkpoint;
+#   - restores the unfinished runs of its lanes committed in experiments/progress/lite12/<method>/ (a run's
+#     newest complete checkpoint, its config and metrics) into RUNS_DIR, unless RUNS_DIR already has a newer one;
 #   - trains each lane's methods in turn with `bm2cp train ... --resume` (a finished run returns at once);
 #   - `experiments/lite_lanes.sh --save RUNS_DIR` copies every unfinished run's newest checkpoint back into
 #     experiments/progress/lite12/ (run it before a session ends, then commit).
@@ -56,6 +56,7 @@ DATA=$1
 RUNS=$2
 mkdir -p "$RUNS"
 for m in $(runs_in "$PROGRESS"); do
+  case " $3 ${4:-} " in *" $m "*) ;; *) continue ;; esac  # only the runs of these lanes
   saved=$PROGRESS/$m; got=$(last_step "$saved" || true)
   [ -n "$got" ] || continue
   have=$(last_step "$RUNS/$m" || true)

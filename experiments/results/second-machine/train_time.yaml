@@ -48,3 +48,8 @@ v2vnet:
   processes: 2
   steps: 2880
   source: metrics.jsonl+tensorboard
+cobevt:
+  hours: 2.172
+  processes: 1
+  steps: 2880
+  source: metrics.jsonl
