@@ -1,13 +1,13 @@
-name: lite-v2vnet
+name: lite-early-dair
 data:
-  name: opv2v-lite
-  root: /work/data/opv2v-lite
+  name: dair-lite
+  root: /work/data/dair-lite
   train_split: train
   val_split: validate
   test_split: test
   cooperative:
-    comm_range: 70.0
-    max_agents: 5
+    comm_range: 100.0
+    max_agents: 2
     pc_range:
     - -51.2
     - -25.6
@@ -33,13 +33,13 @@ data:
   - 128
   - 256
   resize_size:
-  - 192
+  - 144
   - 256
   sensor_dropout: null
   num_workers: 0
   max_frames: null
 model:
-  name: v2vnet
+  name: early
   params:
     scale: lite
     bn_momentum: 0.1
@@ -87,8 +87,8 @@ model:
       upsample: centred
     head:
       anchor_size:
-      - 3.9
-      - 1.6
+      - 4.5
+      - 2.0
       - 1.56
       anchor_z: -1.0
       anchor_yaws_deg:
@@ -116,6 +116,7 @@ model:
       confidence_input: fused_alone
     fusion:
       attention_heads: 4
+      attention_temperature: 1.0
       fcooper_stage: pillars
       v2vnet:
         rounds: 1
@@ -194,7 +195,7 @@ eval:
   - 0.7
   global_sort: true
 run:
-  out_dir: /work/runs/lite12/v2vnet
+  out_dir: /work/runs/dair12/early-dair
   seed: 0
   device: auto
   log_interval: 10
