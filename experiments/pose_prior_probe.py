@@ -27,6 +27,7 @@ import numpy as np
 import torch
 
 from bm2cp.engine import builders
+from bm2cp.engine.evaluate import noise_overrides
 from bm2cp.engine.experiment import load_experiment
 from bm2cp.errors import BM2CPError
 from bm2cp.models.robust import LocalBoxesConfig
@@ -61,10 +62,8 @@ def main() -> int:
     try:
         cfg, model, weights_file = builders.trained_model(args.run, overrides)
         modalities = builders.model_modalities(model)
-        datasets = {n: builders.build_dataset(
-            load_experiment(args.run / "config.yaml", overrides + [f"data.cooperative.noise_xy_std={n!r}",
-                                                                    f"data.cooperative.noise_yaw_std={n!r}"]),
-            args.split, training=False, modalities=modalities) for n in args.noise}
+        datasets = {n: builders.build_dataset(load_experiment(args.run / "config.yaml", overrides + noise_overrides(n)),
+                                              args.split, training=False, modalities=modalities) for n in args.noise}
     except BM2CPError as err:
         sys.exit(str(err))
     model.eval()
@@ -80,6 +79,7 @@ def main() -> int:
         clean_batch = collate([datasets[args.noise[0]][i]])
         with torch.no_grad():
             local = detect_local(model, clean_batch, config=boxes_cfg)
+        observations = {f: floored(local, f, yaw_floor) for f in args.floor_xy}  # each floor once per frame
         for n, ds in datasets.items():
             sample = ds[i]
             if sample.num_agents < 2:
@@ -90,7 +90,7 @@ def main() -> int:
             for key in grid:
                 pxy, pyaw, fxy = key
                 graph = PoseGraphConfig(prior_xy_std=pxy, prior_yaw_std=math.radians(pyaw))
-                result = solve_pose_graph(shared, floored(local, fxy, yaw_floor), config=graph)
+                result = solve_pose_graph(shared, observations[fxy], config=graph)
                 errors[key][n].append(pose_errors(result.to_ego, clean)[1:])
     print(f"{weights_file} on {args.split}, {len(frames)} frames spread over it; mean collaborator pose error "
           "against the clean poses, xy m / yaw deg, per shared-pose noise std (m and deg)")

@@ -68,15 +68,19 @@ class EvalReport:
     pictures: list[Path]
 
 
+def noise_overrides(std: float) -> list[str]:
+    """``--noise-std``'s overrides: the common protocol, the same std in metres (x, y) and degrees (yaw)."""
+    if not (math.isfinite(std) and std >= 0):
+        raise ConfigError(f"--noise-std {std}: must be a finite number >= 0")
+    return [f"data.cooperative.noise_xy_std={std!r}", f"data.cooperative.noise_yaw_std={std!r}"]
+
+
 def flag_overrides(req: EvalRequest) -> list[str]:
     """The evaluation flags that set config keys, as the ``KEY=VALUE`` overrides they stand for (one source of
     truth: the config's own validation applies to them)."""
     out = []
     if req.noise_std is not None:
-        if not (math.isfinite(req.noise_std) and req.noise_std >= 0):
-            raise ConfigError(f"--noise-std {req.noise_std}: must be a finite number >= 0")
-        # the common protocol: the same std in metres (x, y) and degrees (yaw)
-        out += [f"data.cooperative.noise_xy_std={req.noise_std!r}", f"data.cooperative.noise_yaw_std={req.noise_std!r}"]
+        out += noise_overrides(req.noise_std)
     if req.sensors is not None:
         out.append(f"data.cooperative.sensors={json.dumps(req.sensors)}")
     if req.max_agents is not None:
