@@ -1,5 +1,6 @@
 """Probes of a collaborative detector as a whole (used by the baselines' tests): ``fused_change`` for the fusion's
-warp, ``ap50`` and ``overfit`` for the overfit tests (AP@0.5 on a batch; Adam steps on that same batch).
+warp, ``ap50``, ``overfit`` and ``assert_learns`` for the overfit tests (AP@0.5 on a batch; Adam steps on that same
+batch), ``assert_dense_messages`` for what a dense method sends.
 
 ``fused_change`` perturbs one collaborator's backbone map (its own frame) at one cell and returns how the fused
 ego map (the collaborative fusion's output) changes: a model that uses the collaborator, with the warp into
@@ -64,6 +65,24 @@ def overfit(model, batch: Batch, *, steps: int, lr: float) -> tuple[dict[str, fl
         loss.total.backward()
         opt.step()
     return first, loss.terms
+
+
+def assert_learns(model, batch: Batch, *, steps: int, lr: float = 5e-3) -> tuple[dict[str, float], dict[str, float]]:
+    """The overfit tests' check: the untrained ``model`` detects nothing on ``batch`` (AP@0.5 0), ``steps`` Adam
+    steps cut its loss tenfold and lift AP@0.5 above 0.75. Returns ``overfit``'s first and last loss terms."""
+    assert ap50(model, batch) == 0.0
+    first, last = overfit(model, batch, steps=steps, lr=lr)
+    assert last["total"] < 0.1 * first["total"]
+    assert ap50(model, batch) > 0.75
+    return first, last
+
+
+def assert_dense_messages(model, out, *, agents: int) -> None:
+    """``agents_batch``'s messages: every collaborator of the first sample sends one whole backbone map to the
+    ego, the ego-only second sample sends nothing."""
+    assert [m.sender for m in out.messages[0]] == list(range(1, agents)) and out.messages[1] == []
+    c, (ny, nx) = model.backbone.out_channels, model.head.grid.shape
+    assert all(m.num_elements == c * ny * nx for m in out.messages[0])
 
 
 def fused_change(model, batch: Batch, *, row: int, cell: tuple[int, int], value: float = 5.0) -> torch.Tensor:

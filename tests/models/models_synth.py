@@ -94,6 +94,14 @@ def make_batch(samples: list[tuple[list, torch.Tensor, torch.Tensor]]) -> Batch:
     )
 
 
+def agents_batch(agents: int, *, extent=(26.0, 12.0)) -> Batch:
+    """The forward / backward tests' batch (seeded by ``agents``): a sample of ``agents`` agents around 3 cars,
+    then a sample of the ego alone around 2 (a second sample with no collaborator)."""
+    rng = np.random.default_rng(agents)
+    return make_batch([make_sample(rng, num_agents=agents, num_boxes=3, extent=extent),
+                       make_sample(rng, num_agents=1, num_boxes=2, extent=extent)])
+
+
 def overfit_frames(*, frames: int = 3, agents: int = 2, boxes: int = 3, extent=(15.0, 6.5), seed: int = 1) -> Batch:
     """The overfit tests' batch: ``frames`` samples of ``agents`` agents around ``boxes`` cars in ``extent``."""
     rng = np.random.default_rng(seed)

@@ -14,8 +14,10 @@ from bm2cp.errors import ConfigError
 from bm2cp.models.fusion.cobevt import CoBEVTFusion, WindowAttention3D, merge, partition
 from bm2cp.models.zoo import build_model
 
-from collab_probe import ap50, cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change, overfit
-from models_synth import SMALL, make_batch, make_sample, overfit_frames, packaged_experiment
+from collab_probe import (
+    assert_dense_messages, assert_learns, cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change,
+)
+from models_synth import SMALL, agents_batch, make_batch, make_sample, overfit_frames, packaged_experiment
 
 #: SMALL (48 x 24 cells) with 24 channels, 3 heads of 8: keeps the attention tests fast.
 NARROW = copy.deepcopy(SMALL)
@@ -119,9 +121,7 @@ def test_other_samples_and_agents_without_data_change_nothing():
 @pytest.mark.parametrize("agents", [1, 2, 5])
 def test_model_forward_backward(agents):
     torch.manual_seed(0)
-    rng = np.random.default_rng(agents)
-    batch = make_batch([make_sample(rng, num_agents=agents, num_boxes=3, extent=(15.0, 6.5)),
-                        make_sample(rng, num_agents=1, num_boxes=2, extent=(15.0, 6.5))])
+    batch = agents_batch(agents, extent=(15.0, 6.5))
     model = build_model("cobevt", NARROW).train()
     out = model(batch)
     loss = model.loss(out, batch)
@@ -129,9 +129,7 @@ def test_model_forward_backward(agents):
     loss.total.backward()
     grads = {n: p.grad for n, p in model.fusion.named_parameters()}
     assert all(g is not None and torch.isfinite(g).all() and g.abs().sum() > 0 for g in grads.values())
-    assert [m.sender for m in out.messages[0]] == list(range(1, agents)) and out.messages[1] == []
-    c, (ny, nx) = model.backbone.out_channels, model.head.grid.shape
-    assert all(m.num_elements == c * ny * nx for m in out.messages[0])
+    assert_dense_messages(model, out, agents=agents)
 
 
 def test_collaborator_cells_land_on_the_ego_cells_in_view_only():
@@ -167,10 +165,7 @@ def test_overfits_synthetic_frames():
     batch = overfit_frames()
     # One block (window + grid attention) without dropout: the same parts at a third of the cost.
     model = build_model("cobevt", {**NARROW, "fusion": {"cobevt": {"dim_head": 8, "depth": 1, "dropout": 0.0}}})
-    assert ap50(model, batch) == 0.0
-    first, last = overfit(model, batch, steps=70, lr=5e-3)
-    assert last["total"] < 0.1 * first["total"]
-    assert ap50(model, batch) > 0.75
+    assert_learns(model, batch, steps=70)
 
 
 @pytest.mark.parametrize("name", ["lite-cobevt", "full-cobevt-opv2v", "full-cobevt-dair"])

@@ -18,8 +18,8 @@ from bm2cp.models.distill import TEACHER_KEY, DistillationLoss, cell_kl, clean_t
 from bm2cp.models.fusion.disconet import DiscoFusion
 from bm2cp.models.zoo import build_model
 
-from collab_probe import ap50, overfit
-from models_synth import SMALL, TINY, fusion_inputs, make_batch, make_sample, overfit_frames, packaged_experiment
+from collab_probe import assert_dense_messages, assert_learns
+from models_synth import SMALL, TINY, agents_batch, fusion_inputs, make_batch, make_sample, overfit_frames, packaged_experiment
 
 NO_TEACHER = {"distill": {"weight": 0.0}}
 
@@ -91,8 +91,7 @@ def _student(params=None, *, teacher=None, weight=1e4 / 256):
 
 @pytest.mark.parametrize("agents", [1, 2, 5])
 def test_model_forward_backward(agents):
-    rng = np.random.default_rng(agents)
-    batch = make_batch([make_sample(rng, num_agents=agents, num_boxes=3), make_sample(rng, num_agents=1, num_boxes=2)])
+    batch = agents_batch(agents)
     model, _ = _student()
     model.train()
     out = model(batch)
@@ -106,9 +105,7 @@ def test_model_forward_backward(agents):
         assert all((g == 0).all() for g in grads)
     else:
         assert sum(g.abs().sum() for g in grads) > 0
-    assert [m.sender for m in out.messages[0]] == list(range(1, agents)) and out.messages[1] == []
-    c, (ny, nx) = model.backbone.out_channels, model.head.grid.shape
-    assert all(m.num_elements == c * ny * nx for m in out.messages[0])  # dense communication
+    assert_dense_messages(model, out, agents=agents)
 
 
 def test_teacher_is_frozen_while_the_student_trains():
@@ -222,10 +219,8 @@ def test_overfits_synthetic_frames():
     torch.manual_seed(0)
     batch = overfit_frames()
     model, _ = _student(SMALL)
-    assert ap50(model, batch) == 0.0
-    first, last = overfit(model, batch, steps=70, lr=5e-3)
-    assert last["total"] < 0.1 * first["total"] and last["distill"] < 0.2 * first["distill"]
-    assert ap50(model, batch) > 0.75
+    first, last = assert_learns(model, batch, steps=70)
+    assert last["distill"] < 0.2 * first["distill"]
 
 
 @pytest.mark.parametrize("name", ["lite-disconet", "full-disconet-opv2v", "full-disconet-dair"])

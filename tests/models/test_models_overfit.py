@@ -9,7 +9,7 @@ import torch
 
 from bm2cp.models.zoo import build_model
 
-from collab_probe import ap50, overfit
+from collab_probe import assert_learns
 from models_synth import SMALL, TINY, overfit_frames
 
 
@@ -24,7 +24,4 @@ def test_overfits_synthetic_frames(name, params, frames, agents, boxes, extent, 
     torch.manual_seed(0)
     batch = overfit_frames(frames=frames, agents=agents, boxes=boxes, extent=extent)
     model = build_model(name, params)
-    assert ap50(model, batch) == 0.0
-    first, last = overfit(model, batch, steps=steps, lr=lr)
-    assert last["total"] < 0.1 * first["total"]
-    assert ap50(model, batch) > 0.75
+    assert_learns(model, batch, steps=steps, lr=lr)

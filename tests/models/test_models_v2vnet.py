@@ -14,8 +14,10 @@ from bm2cp.errors import ConfigError
 from bm2cp.models.fusion.v2vnet import V2VNetFusion
 from bm2cp.models.zoo import build_model
 
-from collab_probe import ap50, cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change, overfit
-from models_synth import SMALL, TINY, fusion_inputs, make_batch, make_sample, overfit_frames, packaged_experiment
+from collab_probe import (
+    assert_dense_messages, assert_learns, cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change,
+)
+from models_synth import SMALL, TINY, agents_batch, fusion_inputs, make_batch, make_sample, overfit_frames, packaged_experiment
 
 #: SMALL (48 x 24 cells) with 24 channels: the GRU's convolutions dominate the cost, 4x less than at 48.
 NARROW = copy.deepcopy(SMALL)
@@ -75,8 +77,7 @@ def test_other_samples_and_agents_without_data_change_nothing():
 @pytest.mark.parametrize("agents", [1, 2, 5])
 def test_model_forward_backward(agents):
     torch.manual_seed(0)
-    rng = np.random.default_rng(agents)
-    batch = make_batch([make_sample(rng, num_agents=agents, num_boxes=3), make_sample(rng, num_agents=1, num_boxes=2)])
+    batch = agents_batch(agents)
     model = build_model("v2vnet", {"scale": "lite", **TINY}).train()
     out = model(batch)
     loss = model.loss(out, batch)
@@ -84,10 +85,7 @@ def test_model_forward_backward(agents):
     loss.total.backward()
     grads = {n: p.grad for n, p in model.fusion.named_parameters()}
     assert all(g is not None and torch.isfinite(g).all() and g.abs().sum() > 0 for g in grads.values())
-    assert [m.sender for m in out.messages[0]] == list(range(1, agents)) and out.messages[1] == []
-    # Dense communication: each collaborator sends its whole map.
-    c, (ny, nx) = model.backbone.out_channels, model.head.grid.shape
-    assert all(m.num_elements == c * ny * nx for m in out.messages[0])
+    assert_dense_messages(model, out, agents=agents)
 
 
 def test_collaborator_cells_land_on_the_ego_cells_in_view_only():
@@ -124,10 +122,7 @@ def test_overfits_synthetic_frames():
     torch.manual_seed(0)
     batch = overfit_frames()
     model = build_model("v2vnet", NARROW)
-    assert ap50(model, batch) == 0.0
-    first, last = overfit(model, batch, steps=70, lr=5e-3)
-    assert last["total"] < 0.1 * first["total"]
-    assert ap50(model, batch) > 0.75
+    assert_learns(model, batch, steps=70)
 
 
 @pytest.mark.parametrize("name", ["lite-v2vnet", "full-v2vnet-opv2v", "full-v2vnet-dair"])

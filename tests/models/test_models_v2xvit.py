@@ -17,8 +17,8 @@ from bm2cp.models.fusion.v2xvit import (HeteroAgentAttention, MultiScaleWindowAt
 from bm2cp.models.parts import AgentContext
 from bm2cp.models.zoo import build_model
 
-from collab_probe import ap50, cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change, overfit
-from models_synth import SMALL, make_batch, make_sample, overfit_frames, packaged_experiment
+from collab_probe import assert_learns, cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change
+from models_synth import SMALL, agents_batch, make_batch, make_sample, overfit_frames, packaged_experiment
 
 #: SMALL (48 x 24 cells) with 24 channels and a narrow V2X-ViT: keeps the model tests fast.
 NARROW = copy.deepcopy(SMALL)
@@ -180,9 +180,7 @@ def test_other_samples_and_silent_agents_change_nothing():
 @pytest.mark.parametrize("agents", [1, 2, 5])
 def test_model_forward_backward(agents):
     torch.manual_seed(0)
-    rng = np.random.default_rng(agents)
-    batch = make_batch([make_sample(rng, num_agents=agents, num_boxes=3, extent=(15.0, 6.5)),
-                        make_sample(rng, num_agents=1, num_boxes=2, extent=(15.0, 6.5))])
+    batch = agents_batch(agents, extent=(15.0, 6.5))
     if agents > 1:
         batch.is_infrastructure[agents - 1] = True
         batch.time_delay[1:agents] = 2
@@ -252,10 +250,7 @@ def test_overfits_synthetic_frames():
     batch.is_infrastructure[1::2] = True
     batch.time_delay[1::2] = 1
     model = build_model("v2xvit", copy.deepcopy(NARROW))
-    assert ap50(model, batch) == 0.0
-    first, last = overfit(model, batch, steps=55, lr=5e-3)
-    assert last["total"] < 0.1 * first["total"]
-    assert ap50(model, batch) > 0.75
+    assert_learns(model, batch, steps=55)
 
 
 @pytest.mark.parametrize("name", ["lite-v2xvit", "full-v2xvit-opv2v", "full-v2xvit-dair"])

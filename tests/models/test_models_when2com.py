@@ -16,8 +16,8 @@ from bm2cp.models.fusion.when2com import When2comFusion
 from bm2cp.models.parts import AgentContext, AgentFeatures, BEVGridSpec
 from bm2cp.models.zoo import build_model
 
-from collab_probe import ap50, cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change, overfit
-from models_synth import SMALL, make_batch, make_sample, overfit_frames, packaged_experiment
+from collab_probe import assert_learns, cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change
+from models_synth import SMALL, agents_batch, make_batch, make_sample, overfit_frames, packaged_experiment
 
 GRID = BEVGridSpec(pc_range=(-6.4, -3.2, -3.0, 6.4, 3.2, 1.0), voxel_size=(0.8, 0.8, 4.0))  # 16 x 8 cells
 SMALL_W2C = {**SMALL, "fusion": {"when2com": {"encoder_channels": [16, 8], "encoder_strides": [2, 2],
@@ -109,9 +109,7 @@ def test_fusion_is_the_weighted_sum_per_sample():
 @pytest.mark.parametrize("agents", [1, 2, 5])
 def test_model_forward_backward(agents):
     torch.manual_seed(0)
-    rng = np.random.default_rng(agents)
-    batch = make_batch([make_sample(rng, num_agents=agents, num_boxes=3, extent=(15.0, 6.5)),
-                        make_sample(rng, num_agents=1, num_boxes=2, extent=(15.0, 6.5))])
+    batch = agents_batch(agents, extent=(15.0, 6.5))
     model = build_model("when2com", SMALL_W2C).train()
     out = model(batch)
     loss = model.loss(out, batch)
@@ -174,10 +172,7 @@ def test_overfits_synthetic_frames():
     torch.manual_seed(0)
     batch = overfit_frames()
     model = build_model("when2com", copy.deepcopy(SMALL_W2C))
-    assert ap50(model, batch) == 0.0
-    first, last = overfit(model, batch, steps=80, lr=5e-3)
-    assert last["total"] < 0.1 * first["total"]
-    assert ap50(model, batch) > 0.75
+    assert_learns(model, batch, steps=80)
 
 
 @pytest.mark.parametrize("name", ["lite-when2com", "full-when2com-opv2v", "full-when2com-dair"])
