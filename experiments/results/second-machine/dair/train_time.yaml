@@ -8,6 +8,16 @@ bm2cp:
   processes: 1
   steps: 2880
   source: metrics.jsonl
+cobevt:
+  hours: 1.171
+  processes: 1
+  steps: 2880
+  source: metrics.jsonl
+concat:
+  hours: 0.725
+  processes: 1
+  steps: 2880
+  source: metrics.jsonl
 disconet:
   hours: 0.681
   processes: 1
@@ -25,6 +35,11 @@ max:
   source: metrics.jsonl
 no_fusion:
   hours: 0.235
+  processes: 1
+  steps: 2880
+  source: metrics.jsonl
+v2vnet:
+  hours: 1.632
   processes: 1
   steps: 2880
   source: metrics.jsonl
