@@ -88,6 +88,16 @@ wait
   --save-predictions "$R/dair/late.npz" --out "$R/dair/late.yaml" > /dev/null
 [ -f "$R/late.yaml" ] || $BM2CP eval "$RUNS/no_fusion" --split test --fusion late --save-predictions "$R/late.npz" \
   --out "$R/late.yaml" > /dev/null
+for d in "" dair/; do  # V2VNet's weights with the ego alone, and as late fusion of its own boxes (results file)
+  mkdir -p "$R/${d}v2vnet_probe"
+  for how in "max_agents_1 --max-agents 1" "no_fusion --fusion no_fusion" "late --fusion late"; do
+    read -r name flag value <<< "$how"
+    [ -f "$R/${d}v2vnet_probe/$name.yaml" ] || $BM2CP eval "$RUNS/${d}v2vnet" --split test "$flag" "$value" \
+      --out "$R/${d}v2vnet_probe/$name.yaml" > /dev/null
+  done
+done
+"$PY" experiments/when2com_probe.py "$RUNS/dair/when2com" "data.root=$DAIR" --split test --frames 160 \
+  > "$R/dair/when2com_weights.md"  # its per-agent weights: how often the roadside unit's link survives pruning
 
 "$PY" experiments/visibility_recall.py "$RUNS/no_fusion" "data.root=$DATA" \
   "$R"/{no_fusion,late,early,max,concat,attention,where2comm,when2com,v2vnet,disconet,cobevt,v2xvit,bm2cp}.npz \
