@@ -43,6 +43,11 @@ v2vnet:
   processes: 1
   steps: 2880
   source: metrics.jsonl
+v2xvit:
+  hours: 1.403
+  processes: 1
+  steps: 2880
+  source: metrics.jsonl
 when2com:
   hours: 0.719
   processes: 1
