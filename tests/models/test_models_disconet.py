@@ -19,7 +19,9 @@ from bm2cp.models.fusion.disconet import DiscoFusion
 from bm2cp.models.zoo import build_model
 
 from collab_probe import assert_dense_messages, assert_learns
-from models_synth import SMALL, TINY, agents_batch, fusion_inputs, make_batch, make_sample, overfit_frames, packaged_experiment
+from models_synth import (
+    SMALL, TINY, agents_batch, fusion_inputs, make_batch, make_sample, overfit_frames, packaged_experiment,
+)
 
 NO_TEACHER = {"distill": {"weight": 0.0}}
 

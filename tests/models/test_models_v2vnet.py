@@ -17,7 +17,9 @@ from bm2cp.models.zoo import build_model
 from collab_probe import (
     assert_dense_messages, assert_learns, cell_of, collaborator_pose, ego_cell_of_collaborator_cell, fused_change,
 )
-from models_synth import SMALL, TINY, agents_batch, fusion_inputs, make_batch, make_sample, overfit_frames, packaged_experiment
+from models_synth import (
+    SMALL, TINY, agents_batch, fusion_inputs, make_batch, make_sample, overfit_frames, packaged_experiment,
+)
 
 #: SMALL (48 x 24 cells) with 24 channels: the GRU's convolutions dominate the cost, 4x less than at 48.
 NARROW = copy.deepcopy(SMALL)
