@@ -104,6 +104,8 @@ done
   > "$R/visibility.md"
 "$PY" experiments/comm_cells.py "$RUNS/bm2cp" "data.root=$DATA" --split test > "$R/bm2cp_comm_cells.md"
 
+W2C_THRESHOLDS="0.01 0.02 0.03 0.05 0.07 0.1 0.15 0.2 0.3"  # Where2comm's sweep, both datasets
+HYBRID_THRESHOLDS="0.0 0.02 0.05 0.1 0.2 0.3 0.5"  # BM2CP's hybrid-cell threshold sweep, both datasets
 TABLE2_ROWS="ego=camera,nearby=lidar ego=camera,nearby=both ego=lidar,nearby=lidar ego=lidar,nearby=both
   ego=both,nearby=camera ego=both,nearby=lidar ego=both,nearby=both"  # the paper's 7 rows (ego, nearby)
 for run in bm2cp bm2cp_dropout; do  # Table 2
@@ -118,9 +120,9 @@ for s in $TABLE2_ROWS; do
     --out "$R/dair/table2/$s.yaml" > /dev/null
 done
 "$PY" experiments/comm_sweep.py "$RUNS/dair/where2comm" "data.root=$DAIR" --out "$R/dair/where2comm_sweep" \
-  --values 0.01 0.02 0.03 0.05 0.07 0.1 0.15 0.2 0.3 | tee "$R/dair/where2comm_sweep.md"
+  --values $W2C_THRESHOLDS | tee "$R/dair/where2comm_sweep.md"
 "$PY" experiments/comm_sweep.py "$RUNS/dair/bm2cp" "data.root=$DAIR" --key model.params.preference.hybrid_threshold \
-  --out "$R/dair/bm2cp_sweep" --values 0.0 0.02 0.05 0.1 0.2 0.3 0.5 | tee "$R/dair/bm2cp_sweep.md"
+  --out "$R/dair/bm2cp_sweep" --values $HYBRID_THRESHOLDS | tee "$R/dair/bm2cp_sweep.md"
 mkdir -p "$R/dair/noise" "$R/dair/robust"
 for n in 0 0.2 0.4 0.6; do  # localization noise and BM2CP-robust on dair-lite
   [ $n = 0 ] || [ -f "$R/dair/noise/bm2cp-$n.yaml" ] || $BM2CP eval "$RUNS/dair/bm2cp" --split test --noise-std "$n" \
@@ -136,11 +138,11 @@ for n in 1 2 3 4; do
 done
 
 "$PY" experiments/comm_sweep.py "$RUNS/where2comm" "data.root=$DATA" --out "$R/where2comm_sweep" \
-  --values 0.01 0.02 0.03 0.05 0.07 0.1 0.15 0.2 0.3 | tee "$R/where2comm_sweep.md"
+  --values $W2C_THRESHOLDS | tee "$R/where2comm_sweep.md"
 W2C=$(awk '/^value:/{print $2}' "$R/where2comm_sweep/chosen.yaml")  # chosen on validation
 # BM2CP's bandwidth knob: the hybrid cells' threshold (paper: 0, every hybrid cell sent); the others stay 0.5
 "$PY" experiments/comm_sweep.py "$RUNS/bm2cp" "data.root=$DATA" --key model.params.preference.hybrid_threshold \
-  --out "$R/bm2cp_sweep" --values 0.0 0.02 0.05 0.1 0.2 0.3 0.5 | tee "$R/bm2cp_sweep.md"
+  --out "$R/bm2cp_sweep" --values $HYBRID_THRESHOLDS | tee "$R/bm2cp_sweep.md"
 
 for n in 0.2 0.4 0.6; do
   for m in bm2cp attention; do

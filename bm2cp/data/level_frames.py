@@ -2,9 +2,9 @@
 
 Why: a pillar grid's z range (``[-3, 1)`` m in the field's PointPillars configurations) is relative to a
 vehicle LiDAR about 1.7-2 m above the road. A roadside LiDAR stands on a pole: DAIR-V2X-C's infrastructure
-"virtual LiDAR" frame has levelled axes and, as users of the dataset report, the sensor's origin, above the road
-(on dair-lite the road lies 6.1 m below it), so an intermediate-fusion or late-fusion model that voxelises each agent in its own
-frame would keep only the points 3-7 m above the road from it. Early fusion moves the points into the ego
+"virtual LiDAR" frame has levelled axes and, as users of the dataset report, the sensor's origin, above the
+road (on dair-lite the road lies 6.1 m below it), so an intermediate-fusion or late-fusion model that voxelises
+each agent in its own frame would keep only the points 3-7 m above the road from it. Early fusion moves the points into the ego
 frame first and never had the problem.
 
 The frame ``L`` of an infrastructure agent ``k`` has the axes of its LiDAR frame and its origin ``dz`` below
