@@ -3,6 +3,11 @@ of writing / reading a checkpoint (weights + Adam state + RNG states, safetensor
 
     .venv/bin/python benchmarks/bench_train.py                      # every lite method, 3 timed steps each
     .venv/bin/python benchmarks/bench_train.py --methods lite-max lite-bm2cp --steps 5 --points 20000
+    .venv/bin/python benchmarks/bench_train.py --methods lite-bm2cp \
+        --variant wide model.params.camera.widths=[32,64,96] model.params.camera.head_channels=64
+
+``--variant NAME KEY=VALUE ...`` (repeatable) also times each method with those config overrides, in the same
+run, and prints its step time as a ratio to the method's own.
 
 The batch: 2 samples x 3 agents, uniform points over the lite range (and 4 random 128x256 images per agent for
 camera models), 2 GT cars per sample. Steps run on CUDA when present, else on the CPU threads torch uses.
@@ -62,12 +67,17 @@ def main() -> None:
     parser.add_argument("--methods", nargs="*", default=[n for n in packaged_configs() if n.startswith("lite-")])
     parser.add_argument("--steps", type=int, default=3)
     parser.add_argument("--points", type=int, default=15000, help="points per agent")
+    parser.add_argument("--variant", nargs="+", action="append", default=[], metavar=("NAME", "KEY=VALUE"),
+                        help="also time each method with these overrides (repeatable)")
     args = parser.parse_args()
     device = torch.device("cuda" if torch.cuda.is_available() else "cpu")
     print(f"device {device}, torch threads {torch.get_num_threads()}, {args.points} points/agent, batch 2 x 3 agents")
     rng = np.random.default_rng(0)
-    for name in args.methods:
-        cfg = load_experiment(resolve_config(name), teacher_override(name))
+    runs = [(name, name, []) for name in args.methods]
+    runs += [(name, f"{name}:{v[0]}", v[1:]) for name in args.methods for v in args.variant]
+    base_step: dict[str, float] = {}
+    for name, label, extra in runs:
+        cfg = load_experiment(resolve_config(name), teacher_override(name) + list(extra))
         model = build_model(cfg).to(device)
         hw = tuple(cfg.data.image_size)
         cams = getattr(model, "modalities", "lidar") != "lidar"
@@ -99,9 +109,10 @@ def main() -> None:
             t_load = time.perf_counter() - t0
             size = sum(f.stat().st_size for f in ckpt.iterdir()) / 2**20
         step = statistics.median(times)
+        base_step.setdefault(name, step)
         n_params = sum(p.numel() for p in model.parameters())
-        print(f"{name:18s} {n_params / 1e6:6.2f} M params  step {step:6.2f} s ({1 / step:5.2f} steps/s)  "
-              f"checkpoint {size:6.1f} MiB save {t_save:5.2f} s load {t_load:5.2f} s")
+        print(f"{label:18s} {n_params / 1e6:6.2f} M params  step {step:6.2f} s ({1 / step:5.2f} steps/s, "
+              f"{step / base_step[name]:4.2f}x)  checkpoint {size:6.1f} MiB save {t_save:5.2f} s load {t_load:5.2f} s")
 
 
 if __name__ == "__main__":

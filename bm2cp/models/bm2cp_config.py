@@ -27,7 +27,8 @@ class CameraSettings:
     ``enabled: false`` builds BM2CP without a camera encoder (every agent LiDAR-only, for comparisons).
     ``z_range``: z extent of the camera BEV cell in the LiDAR frame; ``None`` (default) takes the detection grid's
     (``grid.pc_range``), so the frustum is cut to the detected volume. ``depth_loss_weight``: weight of the depth
-    cross entropy; 0 (default) trains depth only through detection, as the paper (Sec. 3.2, no depth loss).
+    cross entropy; 0 trains depth only through detection, as the paper (Sec. 3.2, no depth loss); the presets
+    set it (:mod:`bm2cp.models.camera.depth_loss` says why).
     """
 
     enabled: bool = True
@@ -59,20 +60,24 @@ class ModalSettings:
     """Modal fusion strategy (Table 3a) and the camera-voxel filter (:mod:`bm2cp.models.fusion.modal_filter`).
 
     ``token_grid``: (ty, tx) LiDAR tokens the camera-only voxels attend to. ``filter_threshold``: the paper's 0.5 on
-    the filter weight, applied at evaluation; training multiplies by the weight (soft), so the filter learns from
-    the detection loss alone (the paper supervises nothing else).
+    the filter weight, applied at evaluation; training multiplies by the weight (soft). ``filter_loss_weight``:
+    weight of the filter's class-balanced BCE on the GT footprint (:mod:`bm2cp.models.fusion.filter_loss`, our
+    addition: the paper trains the filter through the detection loss alone, which is ``0`` here); biased only.
     """
 
     strategy: Literal["biased", "equal", "none"] = "biased"
     num_heads: int = 4
     token_grid: tuple[int, int] = (8, 16)
     filter_threshold: float = 0.5
+    filter_loss_weight: float = 0.0
 
     def __post_init__(self) -> None:
         if self.num_heads < 1 or min(self.token_grid) < 1:
             raise ConfigError(f"modal: num_heads {self.num_heads} and token_grid {self.token_grid} must be >= 1")
         if not 0.0 < self.filter_threshold < 1.0:
             raise ConfigError(f"modal.filter_threshold: {self.filter_threshold} must lie in (0, 1)")
+        if self.filter_loss_weight < 0:
+            raise ConfigError(f"modal.filter_loss_weight: {self.filter_loss_weight} must be >= 0")
 
 
 @dataclass(kw_only=True)

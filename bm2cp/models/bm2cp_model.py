@@ -10,8 +10,8 @@ Composition (a :class:`CollaborativeDetector` with a :class:`FeatureFusion` coll
 
 The importance map of the preference mask is BM2CP's own calibrated importance head on every agent's BEV
 (``preference.importance``, see :class:`PreferenceSettings`). The loss is the head's detection loss on the
-fused ego map, plus the importance head's BCE (:class:`ImportanceLoss`) and, when its weight is set, the depth
-classification loss (:class:`DepthLoss`). Every agent, ego or not, may lack its camera or its LiDAR: the parts
+fused ego map, plus the importance head's BCE (:class:`ImportanceLoss`) and, when their weights are set, the
+depth classification loss (:class:`DepthLoss`) and the camera filter's BCE (:class:`CameraFilterLoss`). Every agent, ego or not, may lack its camera or its LiDAR: the parts
 take identity paths for what exists, so the same weights run every sensor combination without fine-tuning.
 
 ``params`` (see :mod:`bm2cp.models.bm2cp_config`): ``scale`` (lite | full) plus overrides, e.g.
@@ -38,6 +38,7 @@ from bm2cp.models.comm.preference import PreferenceCommunication
 from bm2cp.models.detector import CollaborativeDetector
 from bm2cp.models.fusion.attention import AttentionFusion
 from bm2cp.models.fusion.collab import ConcatFusion, MaxFusion
+from bm2cp.models.fusion.filter_loss import CameraFilterLoss
 from bm2cp.models.fusion.modal_fusion import (
     BiasedModalFusion, CategorisedModalFusion, EqualModalFusion, SumModalFusion,
 )
@@ -99,6 +100,8 @@ def build_bm2cp_from_config(cfg: BM2CPConfig) -> CollaborativeDetector:
     losses: list[AuxiliaryLoss] = []
     if camera is not None and cam_cfg.depth_loss_weight > 0:
         losses.append(DepthLoss(weight=cam_cfg.depth_loss_weight))
+    if camera is not None and ours.modal.strategy == "biased" and ours.modal.filter_loss_weight > 0:
+        losses.append(CameraFilterLoss(weight=ours.modal.filter_loss_weight))
     if learned and p.importance_loss_weight > 0:
         losses.append(ImportanceLoss(weight=p.importance_loss_weight, grid=head_grid))
     return CollaborativeDetector(

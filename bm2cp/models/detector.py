@@ -8,6 +8,7 @@ sent; a runtime with a real channel calls the two halves itself.
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Sequence
 
 import torch
@@ -108,6 +109,8 @@ class CollaborativeDetector(nn.Module):
                       else self.camera_encoder(batch, received_depth=received_depth))
         if self.modal_fusion is not None:
             feats = self.modal_fusion(lidar, camera)
+            if camera is not None and feats.camera_filter is not None:
+                camera = replace(camera, camera_filter=feats.camera_filter)
         else:
             feats = lidar if lidar is not None else camera
         return self.backbone(feats), camera

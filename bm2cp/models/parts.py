@@ -44,6 +44,22 @@ class CellModality(enum.IntEnum):
 
 
 @dataclass
+class CameraFilterResult:
+    """What BM2CP's camera-voxel filter (paper Eq. 5) decided, on the modal fusion's grid (own frames).
+
+    Attributes:
+        weight: (A, 1, ny, nx) float soft keep weight in [0, 1] (1 off the scored cells).
+        scored: (A, 1, ny, nx) bool: the camera-only cells the filter scored (those with a lifted camera
+            feature, of agents with LiDAR tokens).
+        grid: the grid of both maps.
+    """
+
+    weight: torch.Tensor
+    scored: torch.Tensor
+    grid: BEVGridSpec
+
+
+@dataclass
 class AgentFeatures:
     """One feature map per agent of a batch, each in that agent's own LiDAR frame.
 
@@ -57,6 +73,8 @@ class AgentFeatures:
         voxels: optional (A_tot, C_v, nz, ny, nx) features before the collapse to BEV, for voxel-space modal
             fusion (BM2CP); ``None`` when the producer does not keep them.
         modality: optional (A_tot, 1, ny, nx) int64 :class:`CellModality` of each cell, set by modal fusion.
+        camera_filter: optional :class:`CameraFilterResult` of a modal fusion that filters camera-only cells;
+            the detector moves it onto the camera features it returns (for the filter's loss and probes).
     """
 
     bev: torch.Tensor
@@ -65,6 +83,7 @@ class AgentFeatures:
     occupancy: torch.Tensor
     voxels: torch.Tensor | None = None
     modality: torch.Tensor | None = None
+    camera_filter: CameraFilterResult | None = None
 
     @property
     def num_agents(self) -> int:

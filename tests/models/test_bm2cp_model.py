@@ -124,12 +124,13 @@ def test_config_presets_overrides_and_errors():
             bm2cp_config(bad)
 
 
-def test_depth_loss_is_off_by_default_and_the_frustum_spans_the_grid_z():
-    from bm2cp.models.bm2cp_config import CameraSettings, bm2cp_config
+def test_depth_loss_is_on_in_the_presets_off_without_them_and_the_frustum_spans_the_grid_z():
+    from bm2cp.models.bm2cp_config import CameraSettings, ModalSettings, bm2cp_config
 
+    assert CameraSettings().depth_loss_weight == ModalSettings().filter_loss_weight == 0.0  # the paper's
     for scale in ("lite", "full"):
         cfg = bm2cp_config({"scale": scale})
-        assert cfg.bm2cp.camera.depth_loss_weight == CameraSettings().depth_loss_weight == 0.0
+        assert cfg.bm2cp.camera.depth_loss_weight == cfg.bm2cp.modal.filter_loss_weight == 1.0
         assert cfg.bm2cp.camera.z_range is None
     small = {k: v for k, v in TINY.items() if k != "camera"} | {"camera": {**TINY["camera"], "depth_loss_weight": 0.0}}
     m = build_model("bm2cp", small)

@@ -1,7 +1,8 @@
 # BM2CP at the paper's scale: overlays pointpillars_full.yaml (OPV2V range, 0.4 m pillars, 64 channels, ResNet
 # [3, 4, 5] backbone, head at stride 2). Camera (BM2CP Sec. 3.2 and its release's LSS settings): stride-8 encoder trained from scratch,
 # 48 LID bins over [2, 50] m (DAIR: num_bins 98, d_max 100); one camera Z cell over the grid's z range (the
-# release's -10..10 m reaches past the detected volume) and no depth loss (CameraSettings).
+# release's -10..10 m reaches past the detected volume). The depth CE and the camera filter's BCE are on, as at
+# the lite scale (bm2cp_lite.yaml says why); the paper and its release train both through detection alone.
 scale: full
 camera:
   enabled: true
@@ -12,6 +13,7 @@ camera:
   widths: [64, 96, 128]
   blocks_per_stage: 2
   head_channels: 128
+  depth_loss_weight: 1.0
   depth_mode: all
   share_depth_with: all
 modal:
@@ -19,6 +21,7 @@ modal:
   num_heads: 8
   token_grid: [8, 32]      # LiDAR tokens of 24 x 22 pillars
   filter_threshold: 0.5    # Eq. 5, hard at evaluation; training multiplies by the weight
+  filter_loss_weight: 1.0
 preference:
   importance: learned             # f_cls: BM2CP's calibrated importance head (PreferenceSettings)
   importance_loss_weight: 1.0

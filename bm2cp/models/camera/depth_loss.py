@@ -1,5 +1,10 @@
-"""Depth classification loss of the camera branch, an option (``camera.depth_loss_weight``, off by default: the
-paper and the authors' release train depth without any loss).
+"""Depth classification loss of the camera branch (``camera.depth_loss_weight``; 0 in :class:`CameraSettings`, on
+in the lite and full presets).
+
+A deviation from the paper, which is silent on depth supervision, and from the authors' release, which has the
+switch and leaves it off: trained through detection alone, the logits get a gradient only at pixels without a
+projected depth (elsewhere the one-hot replaces the prediction), and the head collapses onto its first bin.
+The loss is BEVDepth's (Li et al. 2023): LiDAR depth as a per-pixel bin classification target.
 
 Cross entropy of the predicted depth-bin logits against the projected LiDAR bins
 (:attr:`BM2CPCameraFeatures.depth_target`: own projection, plus nearby agents' where the own is missing in

@@ -23,9 +23,11 @@ scores are the position bias alone; ``g`` starts uniform with peak ``b_h(0) = lo
 LiDAR token scores as much as all ``T`` tokens at zero bias together (``l ~ log 2``), one far from every token
 ``l ~ 0``; heads are averaged (``m_h = 1/H``) and ``b = 0`` (zero attention sits on the 0.5 threshold).
 
-Learning signal: the detection loss alone, through the soft weight. The paper supervises nothing else, and
-supervising ``A`` with GT objects would be our addition; the positional bias is what lets the task loss teach
-the filter (without it a seeded synthetic task, tests/models/test_bm2cp_modal.py, keeps near and far noise alike).
+Learning signal: the detection loss, through the soft weight (the paper's only one), and, when
+``modal.filter_loss_weight`` is set (the presets), a class-balanced BCE of the weight on the GT footprint
+(:mod:`bm2cp.models.fusion.filter_loss`, our addition: through detection alone the weights stay at their
+prior). The positional bias is what lets the task loss teach the filter at all (without it a seeded synthetic
+task, tests/models/test_bm2cp_modal.py, keeps near and far noise alike).
 
 An agent without LiDAR tokens (no LiDAR, or nothing in range) keeps its camera voxels unchanged: the identity
 mapping of the paper's missing-sensor workflow. Camera-only agents are padded to the batch's most cells, so the

@@ -34,7 +34,8 @@ from torch import nn
 
 from bm2cp.models.fusion.modal_categories import voxel_categories
 from bm2cp.models.fusion.modal_filter import CameraVoxelFilter
-from bm2cp.models.parts import AgentFeatures, CameraFeatures, CellModality, ModalFusion
+from bm2cp.models.parts import AgentFeatures, CameraFeatures, CameraFilterResult, CellModality, ModalFusion
+
 
 def _zeros_like_other(other: AgentFeatures, channels: int) -> AgentFeatures:
     a, _, ny, nx = other.bev.shape
@@ -77,18 +78,23 @@ class CategorisedModalFusion(ModalFusion, abc.ABC):
         cat = voxel_categories(occ_l, occ_c)  # (A, 1, ny, nx)
         v_l = lidar.bev * occ_l.to(lidar.bev.dtype)
         v_c = camera.bev * occ_c.to(camera.bev.dtype)
-        fused = self._fuse(v_l, v_c, occ_l, cat)
+        fused, filtered = self._fuse(v_l, v_c, occ_l, cat)
         return AgentFeatures(
             bev=fused,
             grid=lidar.grid,
             valid=lidar.valid | camera.valid,
             occupancy=torch.maximum(occ_l, occ_c).to(fused.dtype),
             modality=cat,
+            camera_filter=None if filtered is None else CameraFilterResult(
+                weight=filtered[0], scored=filtered[1], grid=lidar.grid),
         )
 
     @abc.abstractmethod
-    def _fuse(self, v_l: torch.Tensor, v_c: torch.Tensor, occ_l: torch.Tensor, cat: torch.Tensor) -> torch.Tensor:
-        """Masked LiDAR / camera maps (A, C, ny, nx), the LiDAR occupancy and the cell categories -> fused map."""
+    def _fuse(
+        self, v_l: torch.Tensor, v_c: torch.Tensor, occ_l: torch.Tensor, cat: torch.Tensor
+    ) -> tuple[torch.Tensor, tuple[torch.Tensor, torch.Tensor] | None]:
+        """Masked LiDAR / camera maps (A, C, ny, nx), the LiDAR occupancy and the cell categories -> fused map,
+        and for a strategy that filters camera-only cells its (weight, scored cells) maps (A, 1, ny, nx)."""
 
 
 def _blend(v_l: torch.Tensor, fused_h: torch.Tensor, fused_c: torch.Tensor, cat: torch.Tensor) -> torch.Tensor:
@@ -119,8 +125,9 @@ class BiasedModalFusion(CategorisedModalFusion):
         # lifted pixel reaches (zero features, about 90 % of them at lite), where any weight gives the same 0
         # and the same (zero) gradient, and the filter's cost is linear in the cells it scores.
         lifted = (cat == int(CellModality.CAMERA)) & (v_c != 0).any(dim=1, keepdim=True)
-        _, mask = self.filter(lidar=v_l, lidar_occupied=occ_l, camera=v_c, camera_only=lifted)
-        return _blend(v_l, fused_h, mask * v_c, cat)
+        weight, mask = self.filter(lidar=v_l, lidar_occupied=occ_l, camera=v_c, camera_only=lifted)
+        scored = lifted & occ_l.flatten(1).any(dim=1).view(-1, 1, 1, 1)  # agents with LiDAR tokens
+        return _blend(v_l, fused_h, mask * v_c, cat), (weight, scored)
 
 
 class EqualModalFusion(CategorisedModalFusion):
@@ -131,11 +138,11 @@ class EqualModalFusion(CategorisedModalFusion):
         self.hybrid = nn.Conv2d(channels, channels, 1, bias=False)
 
     def _fuse(self, v_l: torch.Tensor, v_c: torch.Tensor, occ_l: torch.Tensor, cat: torch.Tensor) -> torch.Tensor:
-        return _blend(v_l, v_l + self.hybrid(v_c), v_c, cat)
+        return _blend(v_l, v_l + self.hybrid(v_c), v_c, cat), None
 
 
 class SumModalFusion(CategorisedModalFusion):
     """Table 3a's "no modal fusion": ``v_L + v_C`` in every cell."""
 
     def _fuse(self, v_l: torch.Tensor, v_c: torch.Tensor, occ_l: torch.Tensor, cat: torch.Tensor) -> torch.Tensor:
-        return v_l + v_c
+        return v_l + v_c, None
