@@ -14,7 +14,7 @@ from types import ModuleType
 from bm2cp.errors import BM2CPError
 
 # Module names under bm2cp.commands, in the order `--help` lists them.
-COMMANDS = ("demo", "simulate", "check_dataset", "train", "eval", "score", "replay", "visualize")
+COMMANDS = ("demo", "simulate", "check_dataset", "train", "eval", "score", "compare", "replay", "visualize")
 
 
 def _load_commands() -> list[ModuleType]:

@@ -7,7 +7,9 @@ For a trained run of ``bm2cp`` (or a variant), runs the model over a split and c
 collaborator's frame, :func:`bm2cp.models.comm.importance.box_footprint`) and the other cells, by the cell's
 modality (hybrid / LiDAR / camera / normal), and how many of each it sent. It then prints the reliability of
 the importance map over every agent's cells: per bin of predicted probability, the observed share of object
-cells, and the expected calibration error (ECE). ``KEY=VALUE`` overrides (``data.root=...``,
+cells, and the expected calibration error (ECE); then how well it ranks: the ROC AUC of the importance on object
+against background cells (from 1,000-bin histograms of the collaborators' non-empty cells, and of the
+hybrid ones), and the share of the sent cells that lie on objects. ``KEY=VALUE`` overrides (``data.root=...``,
 ``model.params.preference.lidar_threshold=...``) apply to the run's config.
 """
 
@@ -29,6 +31,18 @@ from bm2cp.models.comm.importance import importance_targets
 from bm2cp.models.parts import CellModality, sample_offsets
 
 BINS = 10
+#: Histogram bins of the importance for the ranking AUC.
+AUC_BINS = 1000
+
+
+def histogram_auc(pos: torch.Tensor, neg: torch.Tensor) -> float:
+    """ROC AUC from histograms (same bins, ascending) of the positives' and negatives' scores: P(pos > neg) +
+    P(pos == neg bin) / 2."""
+    p, n = pos.double(), neg.double()
+    if float(p.sum()) == 0 or float(n.sum()) == 0:
+        return float("nan")
+    below = torch.cumsum(n, 0) - n  # negatives in strictly lower bins
+    return float(((p * below).sum() + 0.5 * (p * n).sum()) / (p.sum() * n.sum()))
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -69,6 +83,7 @@ def _main(argv: list[str] | None) -> int:
     cats = sorted(CellModality)
     counts = torch.zeros(len(cats), 2, 2, dtype=torch.long)  # modality, on object, sent
     rel = torch.zeros(BINS, 3, dtype=torch.float64)  # cells, predicted sum, object cells
+    hist = torch.zeros(2, 2, AUC_BINS, dtype=torch.float64)  # (all non-empty, hybrid), (background, object)
     with torch.no_grad():
         for batch in loader:
             out = model(batch)
@@ -83,6 +98,10 @@ def _main(argv: list[str] | None) -> int:
             collab[sample_offsets(batch.record_len)] = False
             modality, sent = seen["modality"][collab], out.comm_mask[collab] > 0
             obj = target[collab]
+            fine = torch.clamp((prob[collab] * AUC_BINS).long(), max=AUC_BINS - 1)
+            for r, rows in enumerate((modality != int(CellModality.NORMAL), modality == int(CellModality.HYBRID))):
+                for o in (0, 1):
+                    hist[r, o] += torch.bincount(fine[rows & (obj == bool(o))], minlength=AUC_BINS).double()
             for k, c in enumerate(cats):
                 for o in (0, 1):
                     sel = (modality == int(c)) & (obj == bool(o))
@@ -109,6 +128,10 @@ def _main(argv: list[str] | None) -> int:
         ece += abs(psum - pos) / float(rel[:, 0].sum())
         print(f"| {i / BINS:.1f}-{(i + 1) / BINS:.1f} | {int(cells)} | {psum / cells:.3f} | {pos / cells:.3f} |")
     print(f"\nECE {ece:.4f}")
+    on_obj, sent_all = int(tot[1, 1]), int(tot[0, 1] + tot[1, 1])
+    print(f"\nImportance ranking (collaborators' cells): ROC AUC object vs background {histogram_auc(hist[0, 1], hist[0, 0]):.3f} "
+          f"(non-empty cells), {histogram_auc(hist[1, 1], hist[1, 0]):.3f} (hybrid cells); sent cells on objects "
+          f"{_pct(on_obj, sent_all)} ({on_obj} of {sent_all})")
     return 0
 
 

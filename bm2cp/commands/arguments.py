@@ -21,3 +21,36 @@ def positive_int(text: str) -> int:
     if value < 1:
         raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
     return value
+
+
+def iou_threshold(text: str) -> float:
+    """A BEV IoU threshold in (0, 1]."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not 0.0 < value <= 1.0:
+        raise argparse.ArgumentTypeError(f"an IoU threshold must be in (0, 1], got {value}")
+    return value
+
+
+def non_negative_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0, got {value}")
+    return value
+
+
+def add_bootstrap_arguments(parser: argparse.ArgumentParser) -> None:
+    """``--bootstrap N`` and ``--bootstrap-seed S``: the replicates and seed of AP's bootstrap intervals over
+    scenes (bm2cp.eval.bootstrap)."""
+    from bm2cp.eval.bootstrap import DEFAULT_REPLICATES, DEFAULT_SEED
+
+    parser.add_argument("--bootstrap", type=non_negative_int, default=DEFAULT_REPLICATES, metavar="N",
+                        help="replicates of the 95%% bootstrap interval of each AP, resampling scenes "
+                        f"(default {DEFAULT_REPLICATES}; 0: no interval)")
+    parser.add_argument("--bootstrap-seed", type=non_negative_int, default=DEFAULT_SEED, metavar="S",
+                        help=f"seed of the bootstrap's draws (default {DEFAULT_SEED})")

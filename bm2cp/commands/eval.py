@@ -10,8 +10,9 @@ the checkpoint, changed by the flags below and by KEY=VALUE overrides (e.g. data
     bm2cp eval runs/bm2cp --sensors ego=camera,nearby=lidar # missing-sensor table row
     bm2cp eval runs/bm2cp --fusion no_fusion --viz 5 --save-predictions preds.npz
 
-AP ranks detections globally by score (--per-frame-order: the older per-frame order). Communication is what
-the collaborators sent the ego per frame (elements = values + indices, bytes, and log2 of the mean elements,
+AP ranks detections globally by score (--per-frame-order: the older per-frame order), each AP with its 95 %
+bootstrap interval over scenes (--bootstrap N replicates, 0 for none; `ap_interval` in the result). Communication
+is what the collaborators sent the ego per frame (elements = values + indices, bytes, and log2 of the mean elements,
 the paper's Comm column). The result is printed as a table and written to --out (.yaml or .json; default
 <run>/eval/<split>[...].yaml for a run, else ./eval/<checkpoint name>/<split>[...].yaml in the working
 directory). --save-predictions writes the evaluator's predictions file (bm2cp score reads it); --viz N draws
@@ -25,7 +26,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from bm2cp.commands.arguments import number, positive_int
+from bm2cp.commands.arguments import add_bootstrap_arguments, number, positive_int
 from bm2cp.errors import ConfigError
 
 NAME = "eval"
@@ -56,6 +57,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="only each agent's first N cameras (dataset order)")
     parser.add_argument("--per-frame-order", action="store_true",
                         help="rank detections in per-frame order as the older code did (default: global)")
+    add_bootstrap_arguments(parser)
     parser.add_argument("--save-predictions", type=Path, default=None, metavar="FILE",
                         help="write per-frame detections and GT (.npz) for bm2cp score")
     parser.add_argument("--viz", type=int, default=0, metavar="N", help="draw the first N frames in BEV")
@@ -99,7 +101,8 @@ def run(args: argparse.Namespace) -> int:
                           pose_correction=args.pose_correction, pose_boxes=args.pose_boxes,
                           noise_std=args.noise_std, sensors=args.sensors, max_agents=args.max_agents,
                           max_cameras=args.max_cameras,
-                          global_sort=not args.per_frame_order, batch_size=args.batch_size, device=args.device,
+                          global_sort=not args.per_frame_order, bootstrap=args.bootstrap,
+                          bootstrap_seed=args.bootstrap_seed, batch_size=args.batch_size, device=args.device,
                           viz=args.viz, save_predictions=args.save_predictions, out=args.out,
                           name=lambda split: _tagged_name(split, args))
     report = evaluate_checkpoint(request)

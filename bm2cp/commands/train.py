@@ -11,7 +11,9 @@ The run folder receives config.yaml (the resolved config), metrics.jsonl, train.
 checkpoints/ (safetensors weights + training state; best.json points at the best validation AP). --resume
 continues from the last checkpoint exactly where it was written (same batches, same random draws), also
 after a kill -9. Under torchrun every process trains a DistributedSampler shard (NCCL on GPUs, gloo on CPU);
-rank 0 logs and writes checkpoints; optim.batch_size is per process.
+rank 0 logs and writes checkpoints; optim.batch_size is per process. One process trains into a run folder at a
+time (rank 0 locks it; a second train on the same folder is refused, exit 2), and no output may be one of the
+inputs (the config, model.init_from, data.root).
 """
 
 from __future__ import annotations
@@ -66,7 +68,7 @@ def run(args: argparse.Namespace) -> int:
     cfg = load_experiment(path, args.overrides)
     if args.out is not None:
         cfg.run.out_dir = str(args.out)
-    summary = train(cfg, run_dir=Path(cfg.run.out_dir), resume=args.resume)
+    summary = train(cfg, run_dir=Path(cfg.run.out_dir), resume=args.resume, config_file=path)
     if env_dist_info().is_main:
         metrics = ", ".join(f"{k} {v * 100:.2f}" for k, v in summary.last_metrics.items() if k.startswith("ap@"))
         print(f"finished {summary.state.epoch} epoch(s), {summary.state.step} steps in {summary.run_dir}"

@@ -30,9 +30,11 @@ from bm2cp.engine.experiment import ExperimentConfig, check_device_available, ex
 from bm2cp.engine.fusion_switch import current_strategy, switch_fusion
 from bm2cp.engine.inference import gather_frames, run_inference
 from bm2cp.engine.sampling import ShardSampler
-from bm2cp.eval.report import format_table
+from bm2cp.eval.bootstrap import DEFAULT_REPLICATES, DEFAULT_SEED, ap_intervals
+from bm2cp.eval.report import format_table, with_intervals
+from bm2cp.eval.scenes import scenario_units
 from bm2cp.errors import ConfigError
-from bm2cp.output_paths import check_output_file, check_output_folder
+from bm2cp.output_paths import PathRole, check_no_clash, check_output_file, check_output_folder
 
 
 @dataclass(kw_only=True)
@@ -50,6 +52,8 @@ class EvalRequest:
     max_agents: int | None = None
     max_cameras: int | None = None
     global_sort: bool = True
+    bootstrap: int = DEFAULT_REPLICATES  # replicates of AP's bootstrap interval over scenes (0: none)
+    bootstrap_seed: int = DEFAULT_SEED
     batch_size: int | None = None
     device: str | None = None
     viz: int = 0
@@ -115,6 +119,18 @@ def default_result_path(weights: Path, run_dir: Path | None, stem: str) -> Path:
     return Path.cwd() / "eval" / name / f"{stem}.yaml"
 
 
+def checkpoint_inputs(weights: Path, run_dir: Path | None, cfg: ExperimentConfig) -> list[PathRole]:
+    """What evaluating (or replaying) a checkpoint reads, or needs intact afterwards: the weights file, the run's
+    ``config.yaml`` and ``checkpoints/`` folder (``--resume`` and later evaluations use them) and the dataset
+    root (:func:`bm2cp.output_paths.check_no_clash`)."""
+    roles = [PathRole("the checkpoint", weights), PathRole("the dataset root (data.root)", cfg.data.dataset_root,
+                                                           folder=True)]
+    if run_dir is not None:
+        roles += [PathRole("the run's config", run_dir / "config.yaml"),
+                  PathRole("the run's checkpoints folder", run_dir / "checkpoints", folder=True)]
+    return roles
+
+
 def evaluate_checkpoint(
     req: EvalRequest,
     *,
@@ -129,13 +145,16 @@ def evaluate_checkpoint(
     split = req.split or cfg.data.test_split
     stem = req.name(split) if req.name is not None else split
     out = req.out if req.out is not None else default_result_path(weights, run_dir, stem)
-    check_output_file(out, "result file" if req.out is None else "--out")
+    out_what = "result file" if req.out is None else "--out"
+    check_output_file(out, out_what)
     if req.save_predictions is not None:
         check_output_file(req.save_predictions, "--save-predictions")
-        if req.save_predictions.resolve() == out.resolve():
-            raise ConfigError(f"--save-predictions {req.save_predictions}: the same file as the result {out}")
-    if req.viz > 0:
-        check_output_folder(out.parent / f"{out.stem}_viz", "--viz folder")
+    viz = out.parent / f"{out.stem}_viz" if req.viz > 0 else None
+    if viz is not None:
+        check_output_folder(viz, "--viz folder")
+    check_no_clash(inputs=checkpoint_inputs(weights, run_dir, cfg),
+                   outputs=[PathRole(out_what, out), PathRole("--save-predictions", req.save_predictions),
+                            PathRole("--viz folder", viz, folder=True)])
 
     device = resolve_device(cfg.run.device, env_dist_info())
     info = init_distributed(device)
@@ -183,7 +202,11 @@ def evaluate_checkpoint(
     }
     if req.pose_correction:
         setting["pose_boxes"] = req.pose_boxes
-    result = {**setting, **scores.to_dict()}
+    intervals = None
+    if req.bootstrap > 0 and scores.matched is not None:
+        intervals = ap_intervals(scores.matched, units=scenario_units(scenarios=[f.scenario for f in frames]),
+                                 replicates=req.bootstrap, seed=req.bootstrap_seed)
+    result = {**setting, **with_intervals(scores.to_dict(), intervals)}
     if req.pose_correction and info.world_size == 1:  # diagnostic vs clean poses, this process's frames only
         result["pose_errors"] = model.summary()
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -203,7 +226,8 @@ def evaluate_checkpoint(
             plot_frame(path, f, dataset[f.index], pc_range=coop.pc_range)
             pictures.append(path)
 
-    table = format_table(scores.result, title=f"{cfg.model.name} on {split} ({strategy}) -- {weights}")
+    table = format_table(scores.result, title=f"{cfg.model.name} on {split} ({strategy}) -- {weights}",
+                         intervals=intervals)
     if scores.mean_value_elements is not None and scores.result.comm_frames:
         table += f"\nfeature values only: mean {scores.mean_value_elements:.1f}/frame"
     errors = result.get("pose_errors") or {}

@@ -18,6 +18,11 @@ Only switches that need no new learned weights are allowed, since the checkpoint
 
 Anything else (``concat``, ``attention``, ...) needs weights the checkpoint does not have and is refused with
 a :class:`~bm2cp.errors.ConfigError` saying so, unless it names the fusion the model already uses.
+
+A multi-scale model (``fusion.multiscale``, :mod:`bm2cp.models.multiscale`) switches the same way: alone, each
+agent's levels pass through their trained fusions with the agent alone before the deblocks and the head
+(:class:`~bm2cp.models.multiscale.MultiScaleNoFusion`, :class:`~bm2cp.models.multiscale.MultiScaleLateFusion`);
+``max`` replaces every level's fusion.
 """
 
 from __future__ import annotations
@@ -32,6 +37,7 @@ from bm2cp.models.collaboration import (
 )
 from bm2cp.models.fusion.attention import AttentionFusion
 from bm2cp.models.fusion.collab import ConcatFusion, MaxFusion
+from bm2cp.models.multiscale import LevelFusions, MultiScaleFeatureFusion, MultiScaleLateFusion, MultiScaleNoFusion
 
 _NEW: dict[str, Callable[..., Collaboration]] = {"no_fusion": NoCollaboration, "late": LateFusion,
                                                 "early": EarlyFusion}
@@ -45,7 +51,34 @@ def current_strategy(model: nn.Module) -> str:
     collaboration = getattr(model, "collaboration", None)
     if isinstance(collaboration, FeatureFusion):
         return f"features/{type(collaboration.fusion).__name__}"
+    if isinstance(collaboration, MultiScaleFeatureFusion):
+        return f"features-multiscale/{type(collaboration.fusion.levels[0]).__name__}"
     return getattr(collaboration, "name", "unknown")
+
+
+def _switch_multiscale(model: nn.Module, collaboration: MultiScaleFeatureFusion, name: str, *, model_name: str) -> str:
+    before = current_strategy(model)
+    levels = list(collaboration.fusion.levels)
+    if name in ("no_fusion", "late"):
+        model.set_collaboration((MultiScaleNoFusion if name == "no_fusion" else MultiScaleLateFusion)(collaboration))
+        return f"{before} -> {name}"
+    if name == "early":
+        try:
+            model.set_collaboration(EarlyFusion())
+        except ValueError as exc:
+            raise ConfigError(f"--fusion early: model {model_name!r}: {exc}") from None
+        return f"{before} -> early"
+    if name == "max":
+        if not all(isinstance(f, MaxFusion) for f in levels):
+            model.set_collaboration(MultiScaleFeatureFusion(
+                communication=collaboration.communication,
+                fusion=LevelFusions([MaxFusion(channels=int(f.out_channels)) for f in levels]),
+                confidence_input=collaboration.confidence_input, shortcut=collaboration.shortcut))
+        return f"{before} -> max"
+    if name in _TRAINED and all(type(f) is _TRAINED[name] for f in levels):
+        return f"{before} (unchanged)"
+    raise ConfigError(f"--fusion {name}: cannot switch model {model_name!r} ({before}) to {name!r} without "
+                      f"weights the checkpoint does not have; switchable without retraining: {', '.join(SWITCHES)}")
 
 
 def switch_fusion(model: nn.Module, name: str, *, model_name: str) -> str:
@@ -53,6 +86,8 @@ def switch_fusion(model: nn.Module, name: str, *, model_name: str) -> str:
     collaboration = getattr(model, "collaboration", None)
     if not isinstance(collaboration, Collaboration):
         raise ConfigError(f"--fusion {name}: model {model_name!r} has no switchable collaboration strategy")
+    if isinstance(collaboration, MultiScaleFeatureFusion):
+        return _switch_multiscale(model, collaboration, name, model_name=model_name)
     before = current_strategy(model)
     if name in _NEW:
         kwargs = {}

@@ -17,6 +17,7 @@ TensorBoard purges the events after it.
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
@@ -43,7 +44,8 @@ from bm2cp.engine.run_log import RunLog
 from bm2cp.engine.sampling import ResumableSampler, SeededDataset, ShardSampler
 from bm2cp.engine.schedule import cosine_lr, multistep_lr, set_lr
 from bm2cp.errors import BM2CPError, CheckpointError
-from bm2cp.output_paths import check_output_folder
+from bm2cp.engine.run_lock import LOCK_FILE, RunFolderLock
+from bm2cp.output_paths import PathRole, check_no_clash, check_output_folder
 
 ComponentFactory = Callable[[ExperimentConfig], Components]
 StepHook = Callable[[TrainState], None]
@@ -86,19 +88,53 @@ def _loader(dataset, *, sampler, cfg: ExperimentConfig, collate, device: torch.d
                       persistent_workers=False, generator=torch.Generator().manual_seed(seed))
 
 
+def run_paths(cfg: ExperimentConfig, run_dir: Path, *, config_file: str | Path | None,
+              resume: bool) -> tuple[list[PathRole], list[PathRole]]:
+    """(inputs, outputs) of a training run, for :func:`bm2cp.output_paths.check_no_clash`: the config file,
+    ``model.init_from`` and the dataset root are read; the run folder's ``config.yaml``, ``metrics.jsonl``,
+    ``train.log``, ``tensorboard/``, ``checkpoints/`` and lock file are written. A config file that is the run's
+    own ``config.yaml`` under ``--resume`` is no clash: that is how a run is continued, and the file is read
+    whole before it is rewritten with the resolved config."""
+    outputs = [PathRole("the run's config.yaml", run_dir / "config.yaml"),
+               PathRole("the run's metrics.jsonl", run_dir / "metrics.jsonl"),
+               PathRole("the run's train.log", run_dir / "train.log"),
+               PathRole("the run's tensorboard folder", run_dir / "tensorboard", folder=True),
+               PathRole("the run's checkpoints folder", run_dir / "checkpoints", folder=True),
+               PathRole("the run's lock file", run_dir / LOCK_FILE)]
+    if config_file is not None and resume and \
+            os.path.realpath(config_file) == os.path.realpath(run_dir / "config.yaml"):
+        config_file = None
+    inputs = [PathRole("CONFIG", config_file), PathRole("model.init_from", cfg.model.init_from or None),
+              PathRole("the dataset root (data.root)", cfg.data.dataset_root, folder=True)]
+    return inputs, outputs
+
+
 def train(cfg: ExperimentConfig, *, run_dir: str | Path, resume: bool = False,
-          factory: ComponentFactory | None = None, on_step: StepHook | None = None) -> TrainSummary:
-    """Train ``cfg`` into ``run_dir`` (see the module docstring); under ``torchrun`` call it on every rank."""
+          factory: ComponentFactory | None = None, on_step: StepHook | None = None,
+          config_file: str | Path | None = None) -> TrainSummary:
+    """Train ``cfg`` into ``run_dir`` (see the module docstring); under ``torchrun`` call it on every rank.
+
+    Before anything is built or written: the run folder, the paths (:func:`run_paths`; ``config_file`` is the
+    file ``cfg`` was read from) and the device are checked, then rank 0 locks the run folder
+    (:class:`bm2cp.engine.run_lock.RunFolderLock`) for the whole run: a second process on the same folder is
+    refused (:class:`bm2cp.engine.run_lock.RunFolderLocked`)."""
     info = env_dist_info()
     check_output_folder(run_dir, "run folder (--out / run.out_dir)")
+    inputs, outputs = run_paths(cfg, Path(run_dir), config_file=config_file, resume=resume)
+    check_no_clash(inputs=inputs, outputs=outputs)
     check_device_available(cfg.run.device, where="run.device", local_rank=info.local_rank)
     device = resolve_device(cfg.run.device, info)
-    info = init_distributed(device)
+    lock = RunFolderLock(run_dir).acquire() if info.is_main else None
     try:
-        return _Trainer(cfg=cfg, run_dir=Path(run_dir), resume=resume, factory=factory or build_components,
-                        info=info, device=device, on_step=on_step).fit()
+        info = init_distributed(device)
+        try:
+            return _Trainer(cfg=cfg, run_dir=Path(run_dir), resume=resume, factory=factory or build_components,
+                            info=info, device=device, on_step=on_step).fit()
+        finally:
+            shutdown_distributed()
     finally:
-        shutdown_distributed()
+        if lock is not None:
+            lock.release()
 
 
 def _changed_or_unreadable(path: Path, new_yaml: str) -> list[str]:

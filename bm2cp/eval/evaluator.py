@@ -84,6 +84,26 @@ class EvalResult:
         }
 
 
+@dataclass(frozen=True, kw_only=True)
+class MatchedFrames:
+    """Every processed frame's matching, what AP is computed from (and all a resample of frames needs, since a
+    frame's matching does not depend on the other frames).
+
+    Attributes:
+        iou_thresholds: the BEV IoU thresholds, in the order given.
+        global_sort: the evaluator's ranking (True: global score order; False: per-frame concatenation order).
+        scores: per frame in processing order, (K,) float64 detection scores in descending order.
+        tp: threshold -> per frame, (K,) bool TP flags aligned with ``scores``.
+        num_gt: (F,) int64 GT boxes per frame.
+    """
+
+    iou_thresholds: tuple[float, ...]
+    global_sort: bool
+    scores: tuple[np.ndarray, ...]
+    tp: dict[float, tuple[np.ndarray, ...]]
+    num_gt: np.ndarray
+
+
 class DetectionEvaluator:
     """reset() / process(frame...) / evaluate() accumulator of TP flags per IoU threshold.
 
@@ -107,6 +127,7 @@ class DetectionEvaluator:
         self._scores: list[np.ndarray] = []
         self._tp: dict[float, list[np.ndarray]] = {t: [] for t in self.iou_thresholds}
         self._num_gt = 0
+        self._gt_counts: list[int] = []
         self._num_frames = 0
         self._elements: list[float] = []
         self._bytes: list[float] = []
@@ -141,6 +162,7 @@ class DetectionEvaluator:
             self._tp[t].append(greedy_match(ious, scores, t))
         self._scores.append(scores)
         self._num_gt += len(gt)
+        self._gt_counts.append(len(gt))
         self._num_frames += 1
         if num_elements is not None:
             self._elements.append(float(num_elements))
@@ -148,6 +170,12 @@ class DetectionEvaluator:
             self._bytes.append(float(num_bytes))
         if num_nonzero is not None:
             self._nonzero.append(float(num_nonzero))
+
+    def matched(self) -> MatchedFrames:
+        """The per-frame scores, TP flags and GT counts of everything processed since the last reset()."""
+        return MatchedFrames(iou_thresholds=self.iou_thresholds, global_sort=self.global_sort,
+                             scores=tuple(self._scores), tp={t: tuple(self._tp[t]) for t in self.iou_thresholds},
+                             num_gt=np.array(self._gt_counts, dtype=np.int64))
 
     def evaluate(self) -> EvalResult:
         """AP per threshold and statistics of everything processed since the last reset()."""
@@ -178,12 +206,19 @@ class DetectionEvaluator:
         )
 
 
-def evaluate_frames(frames: Iterable[Any], *, iou_thresholds: tuple[float, ...] = DEFAULT_IOU_THRESHOLDS,
-                    global_sort: bool = True) -> EvalResult:
-    """Evaluate frames with ``pred_boxes``, ``pred_scores``, ``gt_boxes``, ``num_elements``, ``num_bytes``,
-    ``num_nonzero`` attributes (e.g. :class:`bm2cp.eval.predictions.FramePredictions`)."""
+def process_frames(frames: Iterable[Any], *, iou_thresholds: tuple[float, ...] = DEFAULT_IOU_THRESHOLDS,
+                   global_sort: bool = True) -> DetectionEvaluator:
+    """A :class:`DetectionEvaluator` that has processed frames with ``pred_boxes``, ``pred_scores``,
+    ``gt_boxes``, ``num_elements``, ``num_bytes``, ``num_nonzero`` attributes (e.g.
+    :class:`bm2cp.eval.predictions.FramePredictions`), in the given order."""
     evaluator = DetectionEvaluator(iou_thresholds=iou_thresholds, global_sort=global_sort)
     for f in frames:
         evaluator.process(f.pred_boxes, f.pred_scores, f.gt_boxes, num_elements=f.num_elements,
                           num_bytes=f.num_bytes, num_nonzero=f.num_nonzero)
-    return evaluator.evaluate()
+    return evaluator
+
+
+def evaluate_frames(frames: Iterable[Any], *, iou_thresholds: tuple[float, ...] = DEFAULT_IOU_THRESHOLDS,
+                    global_sort: bool = True) -> EvalResult:
+    """The :class:`EvalResult` of frames as :func:`process_frames` takes them."""
+    return process_frames(frames, iou_thresholds=iou_thresholds, global_sort=global_sort).evaluate()

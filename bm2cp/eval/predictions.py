@@ -15,6 +15,8 @@ frames are stored back to back, frame f owning rows ``sum(counts[:f]) : sum(coun
     num_bytes     (F,)    float64  bytes sent to the ego in that frame, NaN = not measured
     num_nonzero   (F,)    float64  non-zero feature values (L0, the paper's Comm count) sent to the ego,
                                    NaN = not measured; optional (files written before it have none)
+    scene_ids     (F,)    str      the frame's scene (scenario), "" = unknown; optional (files written
+                                   before it have none): the unit a bootstrap resamples (bm2cp.eval.scenes)
     metadata      ()      str      a JSON object (model, dataset, split, ...)
 
 Only plain numeric and unicode arrays are stored. Loading never unpickles, checks every size from the zip
@@ -43,7 +45,7 @@ FORMAT_NAME = "bm2cp-predictions"
 FORMAT_VERSION = 1
 _KEYS = ("format", "version", "frame_ids", "pred_counts", "pred_boxes", "pred_scores", "gt_counts", "gt_boxes",
          "num_elements", "num_bytes", "metadata")
-_OPTIONAL_KEYS = ("num_nonzero",)
+_OPTIONAL_KEYS = ("num_nonzero", "scene_ids")
 
 
 @dataclass(kw_only=True)
@@ -55,6 +57,7 @@ class FramePredictions:
         pred_boxes: (K, 7) float64; pred_scores: (K,) float64; gt_boxes: (M, 7) float64.
         num_elements, num_bytes: what collaborators sent to the ego in this frame (None = not measured).
         num_nonzero: the non-zero feature values (L0) among them (None = not measured).
+        scene: the scene (scenario) the frame belongs to (None = unknown).
     """
 
     frame_id: str
@@ -64,6 +67,7 @@ class FramePredictions:
     num_elements: float | None = None
     num_bytes: float | None = None
     num_nonzero: float | None = None
+    scene: str | None = None
 
 
 @dataclass(kw_only=True)
@@ -88,8 +92,9 @@ def _not_utf8(text: str) -> bool:
 
 def save_predictions(path: str | Path, frames: Sequence[FramePredictions], *,
                      metadata: dict[str, Any] | None = None) -> None:
-    """Write ``frames`` to ``path`` (NPZ, compressed, atomic). Frame ids must be unique, valid Unicode without
-    NUL; ``metadata`` must be JSON-serialisable without NaN or infinity. Raises ValueError otherwise."""
+    """Write ``frames`` to ``path`` (NPZ, compressed, atomic). Frame ids must be unique, frame ids and scenes
+    valid Unicode without NUL; ``metadata`` must be JSON-serialisable without NaN or infinity. Raises ValueError
+    otherwise."""
     pred = [as_boxes(f.pred_boxes, "pred_boxes") for f in frames]
     scores = [as_numpy(f.pred_scores).reshape(-1) for f in frames]
     gt = [as_boxes(f.gt_boxes, "gt_boxes") for f in frames]
@@ -102,6 +107,10 @@ def save_predictions(path: str | Path, frames: Sequence[FramePredictions], *,
     for i in ids:  # what load_predictions refuses; numpy's fixed-width strings also drop trailing NULs
         if "\x00" in i or _not_utf8(i):
             raise ValueError(f"frame id {i[:80]!r} holds a NUL or is not valid Unicode")
+    scenes = ["" if f.scene is None else str(f.scene) for f in frames]  # "" = unknown
+    for i in scenes:
+        if "\x00" in i or _not_utf8(i):
+            raise ValueError(f"scene {i[:80]!r} holds a NUL or is not valid Unicode")
     arrays = {
         "format": np.array(FORMAT_NAME),
         "version": np.array(FORMAT_VERSION, dtype=np.int64),
@@ -114,6 +123,7 @@ def save_predictions(path: str | Path, frames: Sequence[FramePredictions], *,
         "num_elements": np.array([_optional(f.num_elements) for f in frames], dtype=np.float64),
         "num_bytes": np.array([_optional(f.num_bytes) for f in frames], dtype=np.float64),
         "num_nonzero": np.array([_optional(f.num_nonzero) for f in frames], dtype=np.float64),
+        "scene_ids": np.array(scenes, dtype=str) if scenes else np.zeros(0, dtype="<U1"),
         "metadata": np.array(json.dumps(metadata or {}, sort_keys=True, allow_nan=False)),
     }
     buffer = io.BytesIO()
@@ -127,7 +137,7 @@ _LAYOUT: dict[str, tuple[str, tuple[int | str, ...]]] = {
     "pred_counts": ("iu", ("F",)), "pred_boxes": ("iuf", ("D", 7)), "pred_scores": ("iuf", ("D",)),
     "gt_counts": ("iu", ("F",)), "gt_boxes": ("iuf", ("G", 7)),
     "num_elements": ("iuf", ("F",)), "num_bytes": ("iuf", ("F",)), "num_nonzero": ("iuf", ("F",)),
-    "metadata": ("U", ()),
+    "scene_ids": ("U", ("F",)), "metadata": ("U", ()),
 }
 _KIND_WORDS = {"U": "a unicode string", "iu": "integers", "iuf": "numbers"}
 # A test split (OPV2V 2,170 frames, DAIR-V2X-C ~1,800) even at 1,000 detections per frame is ~140 MB of arrays.
@@ -262,6 +272,7 @@ def load_predictions(path: str | Path) -> PredictionSet:
         c = a[key].astype(np.float64) if key in a else np.full(len(ids), np.nan)
         _check(path, not (np.isinf(c).any() or (c < 0).any()), f"{key} has negative or infinite values")
         comm[key] = [None if math.isnan(v) else v for v in c.tolist()]  # NaN = not measured
+    scenes = [str(s) or None for s in a["scene_ids"]] if "scene_ids" in a else [None] * len(ids)
     metadata = _metadata(path, str(a["metadata"]))
 
     p_end, g_end = np.cumsum(pred_counts).tolist(), np.cumsum(gt_counts).tolist()
@@ -276,5 +287,6 @@ def load_predictions(path: str | Path) -> PredictionSet:
             num_elements=comm["num_elements"][i],
             num_bytes=comm["num_bytes"][i],
             num_nonzero=comm["num_nonzero"][i],
+            scene=scenes[i],
         ))
     return PredictionSet(frames=frames, metadata=metadata)

@@ -17,7 +17,7 @@ import numpy as np
 
 from bm2cp.eval.frames import FrameResult
 from bm2cp.eval.comm_volume import log2_volume
-from bm2cp.eval.evaluator import DetectionEvaluator, EvalResult
+from bm2cp.eval.evaluator import DetectionEvaluator, EvalResult, MatchedFrames
 from bm2cp.eval.predictions import FramePredictions, save_predictions
 
 if TYPE_CHECKING:  # the settings' type only: scoring needs its iou_thresholds and global_sort
@@ -26,10 +26,12 @@ if TYPE_CHECKING:  # the settings' type only: scoring needs its iou_thresholds a
 
 @dataclass
 class Scores:
-    """An :class:`EvalResult` plus the engine's extra communication figure."""
+    """An :class:`EvalResult` plus the engine's extra communication figure, and the per-frame matching it was
+    computed from (what a bootstrap resamples, :mod:`bm2cp.eval.bootstrap`)."""
 
     result: EvalResult
     mean_value_elements: float | None
+    matched: MatchedFrames | None = None
 
     def metrics(self) -> dict[str, float]:
         """Flat scalars for logs: ``ap@0.5``, ``recall@0.5``, ..., ``comm_log2``, ``comm_mean_elements``, ..."""
@@ -59,7 +61,7 @@ def score_frames(frames: Sequence[FrameResult], cfg: EvalConfig) -> Scores:
         evaluator.process(f.boxes, f.scores, f.gt_boxes, num_elements=f.num_elements, num_bytes=f.num_bytes,
                           num_nonzero=f.num_nonzero)
     mean_values = float(np.mean([f.num_value_elements for f in frames])) if frames else None
-    return Scores(result=evaluator.evaluate(), mean_value_elements=mean_values)
+    return Scores(result=evaluator.evaluate(), mean_value_elements=mean_values, matched=evaluator.matched())
 
 
 def frame_id(split: str, scenario: str, timestamp: int) -> str:
@@ -84,6 +86,6 @@ def write_predictions(path: str | Path, frames: Sequence[FrameResult], *, split:
                                              pred_scores=f.scores.astype(np.float64),
                                              gt_boxes=f.gt_boxes.astype(np.float64),
                                              num_elements=float(f.num_elements), num_bytes=float(f.num_bytes),
-                                             num_nonzero=float(f.num_nonzero))
+                                             num_nonzero=float(f.num_nonzero), scene=f.scenario)
                             for i, f in zip(ids, frames)], metadata=metadata)
 

@@ -29,7 +29,6 @@ from bm2cp.errors import ConfigError
 from bm2cp.models.bm2cp_config import BM2CPConfig, bm2cp_config
 from bm2cp.models.config import merge_params
 from bm2cp.models.camera.depth_loss import DepthLoss
-from bm2cp.models.collaboration import FeatureFusion
 from bm2cp.models.camera.lss import LiftSplatEncoder
 from bm2cp.models.aux_losses import combine
 from bm2cp.models.depth.cooperative import DepthSources, NearbyDepth, OwnDepth, PredictedDepth
@@ -39,6 +38,7 @@ from bm2cp.models.detector import CollaborativeDetector
 from bm2cp.models.fusion.attention import AttentionFusion
 from bm2cp.models.fusion.collab import ConcatFusion, MaxFusion
 from bm2cp.models.fusion.filter_loss import CameraFilterLoss
+from bm2cp.models.multiscale import collab_fusion, feature_collaboration
 from bm2cp.models.fusion.modal_fusion import (
     BiasedModalFusion, CategorisedModalFusion, EqualModalFusion, SumModalFusion,
 )
@@ -86,7 +86,8 @@ def build_bm2cp_from_config(cfg: BM2CPConfig) -> CollaborativeDetector:
         modal = MODAL_FUSIONS[ours.modal.strategy](cfg, channels)
         backbone = bev_backbone(shared, in_channels=channels)
         head_channels = backbone.out_channels
-        fusion = COLLAB_FUSIONS[ours.collab.strategy](cfg, head_channels)
+        # one fusion after the backbone, or one per stage with fusion.multiscale (bm2cp.models.multiscale)
+        fusion = collab_fusion(shared, lambda c: COLLAB_FUSIONS[ours.collab.strategy](cfg, c), channels=head_channels)
     except ValueError as exc:
         raise ConfigError(f"bm2cp: {exc}") from None
     p = ours.preference
@@ -110,7 +111,8 @@ def build_bm2cp_from_config(cfg: BM2CPConfig) -> CollaborativeDetector:
         modal_fusion=modal,
         backbone=backbone,
         head=anchor_head(shared, in_channels=head_channels, grid=head_grid),
-        collaboration=FeatureFusion(communication=comm, fusion=fusion, confidence_input=p.confidence_input),
+        collaboration=feature_collaboration(shared, communication=comm, fusion=fusion,
+                                            confidence_input=p.confidence_input),
         aux_loss=combine(losses),
     )
 

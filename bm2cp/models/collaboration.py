@@ -164,10 +164,15 @@ class EarlyFusion(Collaboration):
 class LateFusion(_Alone):
     name = "late"
 
-    def transmit(self, detector, batch, *, received_depth=None) -> Transmission:
+    def agent_heads(self, detector, batch, *, received_depth=None) -> tuple[AgentFeatures, CameraFeatures | None,
+                                                                           HeadOutput]:
+        """Every agent's map as its head reads it, the camera output and the head's maps (own frames)."""
         feats, cam = detector.encode(batch.points, batch, received_depth=received_depth)
         feats = self._own_maps(detector, feats, batch.is_infrastructure)  # every agent detects as its own ego
-        agent_head = detector.head(feats.bev, feats.grid)
+        return feats, cam, detector.head(feats.bev, feats.grid)
+
+    def transmit(self, detector, batch, *, received_depth=None) -> Transmission:
+        feats, cam, agent_head = self.agent_heads(detector, batch, received_depth=received_depth)
         ego_rows = set(sample_offsets(batch.record_len))
         valid = feats.valid.tolist()
         others = [i for i in range(feats.num_agents) if i not in ego_rows and valid[i]]

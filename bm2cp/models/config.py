@@ -244,16 +244,34 @@ class FusionConfig:
 
     ``attention_temperature``: the softmax temperature of the per-cell attention (attention, Where2comm,
     BM2CP; 1 in training, as the field's). Below 1 at evaluation it sharpens the trained weights toward the
-    agent they prefer (``experiments/fusion_probe.py`` measures how much weight the ego keeps)."""
+    agent they prefer (``experiments/fusion_probe.py`` measures how much weight the ego keeps).
+
+    ``multiscale``: fuse at every backbone stage, as the BM2CP / Where2comm releases and OpenCOOD's AttFuse do
+    (:mod:`bm2cp.models.multiscale`): collaborators send their selected level-0 cells, the ego computes levels
+    1 .. L-1 from what it received (in the sender's frame), warps and fuses each level with a fusion of its own,
+    then the deblocks, concat, shrink header (``backbone.shrink_channels``) and head. False (default): one
+    fusion after the whole backbone. For the per-cell fusions: attention, where2comm, concat, fcooper / max at
+    ``fcooper_stage: backbone``, and bm2cp (every ``collab.strategy``). Needs ``backbone.upsample_strides[0]``
+    1 (level 0 on the head's grid, where the confidence is scored) and a grid divisible by every stage stride.
+    ``multiscale_shortcut``: the releases' variant: each collaborator also sends its dense levels 1 .. L-1,
+    computed from its *unmasked* map, and the ego fuses those; they are messages and counted as such (the
+    releases count none of it). Needs ``multiscale``."""
 
     attention_heads: int = 4
     attention_temperature: float = 1.0
     fcooper_stage: FCooperStage = "pillars"
+    multiscale: bool = False
+    multiscale_shortcut: bool = False
     v2vnet: V2VNetConfig = field(default_factory=V2VNetConfig)
     cobevt: CoBEVTConfig = field(default_factory=CoBEVTConfig)
     when2com: When2comConfig = field(default_factory=When2comConfig)
     v2xvit: V2XViTConfig = field(default_factory=V2XViTConfig)
     disconet: DiscoNetConfig = field(default_factory=DiscoNetConfig)
+
+    def __post_init__(self) -> None:
+        if self.multiscale_shortcut and not self.multiscale:
+            raise ConfigError("fusion.multiscale_shortcut: the shortcut is a variant of fusion.multiscale, "
+                              "which is false")
 
 
 @dataclass(kw_only=True)

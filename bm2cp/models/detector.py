@@ -97,10 +97,11 @@ class CollaborativeDetector(nn.Module):
 
     def encode(
         self, points: Sequence[torch.Tensor | None], batch: Batch | None, *,
-        received_depth: list[list[Message]] | None = None,
+        received_depth: list[list[Message]] | None = None, backbone: bool = True,
     ) -> tuple[AgentFeatures, CameraFeatures | None]:
         """Encoders, modal fusion and backbone for each agent (own frames); ``received_depth``: see
-        :class:`~bm2cp.models.parts.CameraEncoder`."""
+        :class:`~bm2cp.models.parts.CameraEncoder`; ``backbone=False``: the maps before the backbone (a
+        multi-scale collaboration runs the backbone's stages itself)."""
         lidar = None if self.lidar_encoder is None else self.lidar_encoder(points)
         camera = None
         if self.camera_encoder is not None and batch is not None:
@@ -113,7 +114,7 @@ class CollaborativeDetector(nn.Module):
                 camera = replace(camera, camera_filter=feats.camera_filter)
         else:
             feats = lidar if lidar is not None else camera
-        return self.backbone(feats), camera
+        return (self.backbone(feats) if backbone else feats), camera
 
     def transmit(self, batch: Batch, *, received_depth: list[list[Message]] | None = None) -> Transmission:
         """The agents' side of the link: what each sample's agents send (``received_depth``: see

@@ -23,7 +23,7 @@ from __future__ import annotations
 import abc
 import enum
 from dataclasses import dataclass, field
-from typing import Sequence
+from typing import Literal, Sequence
 
 import torch
 from torch import nn
@@ -215,6 +215,37 @@ class ModelOutput:
 
 
 @dataclass
+class LevelMaps:
+    """The maps of a BEV backbone's stages ("levels"), for a collaboration that fuses at every stage
+    (:mod:`bm2cp.models.multiscale`).
+
+    Attributes:
+        maps: L tensors; level ``l`` is (N, C_l, ny_l, nx_l) on ``grids[l]``: ``C_l`` the backbone's
+            ``filters[l]``, ``grids[l]`` its input grid downsampled by the stage's cumulative stride
+            (lite: 1, 2, 4; full: 2, 4, 8). Level 0 is what a collaborator sends.
+        grids: the L grids (the same metric range, coarser cells).
+        masks: optional L tensors (N, 1, ny_l, nx_l) float, 1 where a row holds data the fusion may use: an
+            ego's own cells (all), a collaborator's received level-0 cells and, at a coarser level computed from
+            them, the cells over at least one of them (a level received dense: all its cells).
+        frame: ``"sender"``: row ``a`` is in agent ``a``'s own frame (N = A_tot; what the receiver computes from
+            a message); ``"ego"``: in its sample's ego frame (N = A_tot, after the warp at each level's
+            resolution; or N = B, one fused map per sample, ``masks`` None).
+        to_ego: optional (A_tot, 4, 4) float32 sender -> ego transform of each row, as sent with its message
+            (the identity for an ego); set in the senders' frames, for the warp.
+    """
+
+    maps: list[torch.Tensor]
+    grids: list[BEVGridSpec]
+    masks: list[torch.Tensor] | None = None
+    frame: Literal["sender", "ego"] = "sender"
+    to_ego: torch.Tensor | None = None
+
+    @property
+    def num_levels(self) -> int:
+        return len(self.maps)
+
+
+@dataclass
 class LossOutput:
     """A training loss: ``total`` for backward, ``terms`` (detached floats) for logging."""
 
@@ -292,9 +323,15 @@ class Communication(nn.Module, abc.ABC):
     :attr:`needs_confidence` is True. Returns :class:`CommOutput`. A communication that selects cells computes
     only its selection and packs it with :func:`bm2cp.models.comm.send.send_cells` (the ego and invalid-agent
     rules every BEV communication shares).
+
+    ``reads_maps``: whether the selection reads ``features.bev`` itself (an importance head, a learned key);
+    False for one that reads only ``confidence`` / ``occupancy`` / ``valid``. A multi-scale collaboration
+    (:mod:`bm2cp.models.multiscale`) gives such a communication the level-0 maps it sends and computes no
+    per-agent full map for it.
     """
 
     needs_confidence: bool = False
+    reads_maps: bool = True
 
     @abc.abstractmethod
     def forward(
@@ -385,6 +422,7 @@ __all__ = [
     "DetectionHead",
     "Detections",
     "HeadOutput",
+    "LevelMaps",
     "LidarEncoder",
     "LossOutput",
     "Message",

@@ -40,6 +40,7 @@ from bm2cp.models.fusion.v2xvit import V2XViTFusion
 from bm2cp.models.fusion.when2com import When2comFusion
 from bm2cp.models.heads.anchor_head import AnchorHead
 from bm2cp.models.lidar.pillars import PillarEncoder
+from bm2cp.models.multiscale import MultiScaleFeatureFusion, collab_fusion, feature_collaboration
 from bm2cp.models.parts import BEVGridSpec, CollabFusion, Communication
 
 Builder = Callable[[dict[str, Any]], nn.Module]
@@ -166,16 +167,22 @@ def feature_fusion(
     fusion: Callable[[DetectorConfig, int], CollabFusion],
     *,
     confidence_from_config: bool = False,
+    multiscale: bool = False,
 ) -> Collaborate:
     """Intermediate fusion with these parts (``confidence_from_config``: the communication's confidence maps
-    are scored as ``comm.confidence_input`` says; else on the raw maps)."""
-    def build(cfg: DetectorConfig, channels: int) -> FeatureFusion:
+    are scored as ``comm.confidence_input`` says; else on the raw maps). ``multiscale``: the fusion is per cell
+    and has a multi-scale form, one ``fusion(cfg, C_l)`` per backbone stage, built when ``fusion.multiscale``
+    is set (:mod:`bm2cp.models.multiscale`)."""
+    def build(cfg: DetectorConfig, channels: int) -> FeatureFusion | MultiScaleFeatureFusion:
+        if cfg.fusion.multiscale and not multiscale:
+            raise ConfigError("fusion.multiscale: this method's fusion has no multi-scale form (multi-scale fusion "
+                              "is for the per-cell fusions: attention, where2comm, concat, max, bm2cp)")
         try:
-            fuse = fusion(cfg, channels)
+            fuse = collab_fusion(cfg, lambda c: fusion(cfg, c), channels=channels)
         except ValueError as exc:
             raise ConfigError(f"fusion: {exc}") from None
         confidence = cfg.comm.confidence_input if confidence_from_config else "features"  # checked by its type
-        return FeatureFusion(communication=communication(cfg), fusion=fuse, confidence_input=confidence)
+        return feature_collaboration(cfg, communication=communication(cfg), fusion=fuse, confidence_input=confidence)
 
     return build
 
@@ -193,13 +200,19 @@ def pointpillars(
     network = bev_backbone(cfg, in_channels=encoder.out_channels)
     head_grid = encoder.grid.downsample(network.stride)
     if fuse_before_backbone is not None and fuse_before_backbone(cfg):
+        if cfg.fusion.multiscale:
+            raise ConfigError("fusion.multiscale: this method fuses before the backbone (fcooper / max: set "
+                              "fusion.fcooper_stage: backbone)")
         backbone, ego_backbone = IdentityBackbone(channels=encoder.out_channels), network
     else:
         backbone, ego_backbone = network, None
+    head = anchor_head(cfg, in_channels=network.out_channels, grid=head_grid)
+    collaboration = collaborate(cfg, backbone.out_channels)
+    if cfg.fusion.multiscale and not isinstance(collaboration, MultiScaleFeatureFusion):
+        raise ConfigError(f"fusion.multiscale: {type(collaboration).__name__} fuses no intermediate features "
+                          "(multi-scale fusion is for attention, where2comm, concat, max and bm2cp)")
     return CollaborativeDetector(
-        lidar_encoder=encoder, backbone=backbone,
-        head=anchor_head(cfg, in_channels=network.out_channels, grid=head_grid),
-        collaboration=collaborate(cfg, backbone.out_channels), ego_backbone=ego_backbone,
+        lidar_encoder=encoder, backbone=backbone, head=head, collaboration=collaboration, ego_backbone=ego_backbone,
     )
 
 
@@ -234,28 +247,28 @@ def fcooper(params: dict[str, Any]) -> CollaborativeDetector:
     def communication(cfg: DetectorConfig) -> Communication:
         return OccupiedCommunication() if before(cfg) else DenseCommunication()
 
-    return pointpillars(params, collaborate=feature_fusion(communication, lambda cfg, c: MaxFusion(channels=c)),
-                        fuse_before_backbone=before)
+    return pointpillars(params, collaborate=feature_fusion(communication, lambda cfg, c: MaxFusion(channels=c),
+                                                           multiscale=True), fuse_before_backbone=before)
 
 
 @register("concat")
 def concat(params: dict[str, Any]) -> CollaborativeDetector:
     """Dense BEV features, [ego, max of collaborators] concatenated and mixed by a 1x1 conv."""
     return pointpillars(params, collaborate=feature_fusion(
-        _dense, lambda cfg, c: ConcatFusion(channels=c, bn_momentum=cfg.bn_momentum)))
+        _dense, lambda cfg, c: ConcatFusion(channels=c, bn_momentum=cfg.bn_momentum), multiscale=True))
 
 
 @register("attention")
 def attention(params: dict[str, Any]) -> CollaborativeDetector:
     """Dense BEV features, per-cell multi-head attention across agents (OpenCOOD AttFusion, learned)."""
-    return pointpillars(params, collaborate=feature_fusion(_dense, _attention))
+    return pointpillars(params, collaborate=feature_fusion(_dense, _attention, multiscale=True))
 
 
 @register("where2comm")
 def where2comm(params: dict[str, Any]) -> CollaborativeDetector:
     """Where2comm: confidence-selected sparse BEV cells, attention fusion."""
     return pointpillars(params, collaborate=feature_fusion(where2comm_communication, _attention,
-                                                           confidence_from_config=True))
+                                                           confidence_from_config=True, multiscale=True))
 
 
 @register("v2vnet")

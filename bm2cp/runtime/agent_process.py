@@ -25,7 +25,7 @@ from bm2cp.engine.builders import build_collate
 from bm2cp.models.agent_split import collaborator_messages, depth_messages
 from bm2cp.runtime.codec import Codec, grid_id
 from bm2cp.runtime.fleet_spec import FleetSpec
-from bm2cp.runtime.gate import Gate
+from bm2cp.runtime.gate import Gate, timestamp_window
 from bm2cp.runtime.link import Link
 from bm2cp.runtime.peer import Peer
 from bm2cp.runtime.rounds import accept_round, send_round
@@ -52,7 +52,7 @@ class ScenarioLinks:
     def gate_for(self, live: set[int]) -> Gate:
         if self.gate is None:
             self.gate = Gate(codec=self.codec, receiver=self.row, known_senders=frozenset(live), key=self.spec.key,
-                             grid_id=self.grid, max_age_ns=int(self.spec.channel.deadline_ms * 1e6) * 10)
+                             grid_id=self.grid, **timestamp_window(self.spec.channel.deadline_ms / 1e3))
         self.gate.known_senders = frozenset(live)
         return self.gate
 

@@ -31,7 +31,7 @@ from bm2cp.eval.frames import FrameResult, frame_result
 from bm2cp.models.comm.message import Message
 from bm2cp.models.select import select_agents
 from bm2cp.runtime.codec import Codec, WireHeader, grid_id
-from bm2cp.runtime.gate import Gate
+from bm2cp.runtime.gate import Gate, timestamp_window
 from bm2cp.runtime.link import Link
 from bm2cp.runtime.wire import Wire
 
@@ -176,7 +176,7 @@ class Replayer:
         gate = state.gates.get(ids[receiver])
         if gate is None:
             gate = Gate(codec=self.codec, receiver=receiver, known_senders=frozenset(range(len(ids))),
-                        key=self.key, grid_id=self.grid_id, max_age_ns=int(self.channel.deadline_ms * 1e6) * 10)
+                        key=self.key, grid_id=self.grid_id, **timestamp_window(self.channel.deadline_ms / 1e3))
             state.gates[ids[receiver]] = gate
         gate.receiver = receiver
         gate.known_senders = frozenset(range(len(ids)))

@@ -17,12 +17,12 @@ from bm2cp.data.io.files import atomic_write_bytes
 from bm2cp.engine import builders
 from bm2cp.engine.checkpoint import load_model_weights, read_model_metadata, resolve_checkpoint
 from bm2cp.engine.distributed import env_dist_info, resolve_device
-from bm2cp.engine.evaluate import EvalRequest, default_result_path, evaluation_config
+from bm2cp.engine.evaluate import EvalRequest, checkpoint_inputs, default_result_path, evaluation_config
 from bm2cp.eval.scoring import score_frames, write_predictions
 from bm2cp.engine.fusion_switch import current_strategy
 from bm2cp.eval.report import format_table
 from bm2cp.errors import ConfigError
-from bm2cp.output_paths import check_output_file
+from bm2cp.output_paths import PathRole, check_no_clash, check_output_file
 from bm2cp.runtime.codec import Codec
 from bm2cp.runtime.replay import ChannelSettings, Replayer, summarise
 from bm2cp.runtime.values import CODINGS_BY_NAME
@@ -137,9 +137,13 @@ def replay_checkpoint(req: ReplayRequest) -> ReplayReport:
     mode = "processes" if req.agents_as_processes else "replay"
     out = req.out or default_result_path(weights, run_dir, f"{split}_{mode}-{req.codec}")
     log_path = req.log or out.with_suffix(".frames.jsonl")
-    for path, what in ((out, "--out"), (log_path, "--log"), (req.save_predictions, "--save-predictions")):
-        if path is not None:
-            check_output_file(path, what)
+    outputs = [PathRole("--out", out), PathRole("--log", log_path),
+               PathRole("--save-predictions", req.save_predictions)]
+    for role in outputs:
+        if role.path is not None:
+            check_output_file(role.path, role.what)
+    check_no_clash(inputs=checkpoint_inputs(weights, run_dir, cfg) + [PathRole("--key-file", req.key_file)],
+                   outputs=outputs)
     loaded = load_replay(weights, run_dir, cfg, split)
     model, device, dataset = loaded.model, loaded.device, loaded.dataset
     n = len(dataset) if req.frames is None else min(req.frames, len(dataset))

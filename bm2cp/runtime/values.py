@@ -9,6 +9,7 @@ absolute decode error the coding allows for those values: 0 (fp32), half an fp16
 from __future__ import annotations
 
 import abc
+import math
 
 import numpy as np
 
@@ -70,7 +71,7 @@ class Float32Values(ValueCoding):
         return np.ascontiguousarray(values, dtype="<f4").tobytes()
 
     def decode(self, data: bytes, *, shape: tuple[int, ...], channel_axis: int | None) -> np.ndarray:
-        _expect(data, 4 * int(np.prod(shape)), "fp32 values")
+        _expect(data, 4 * math.prod(shape), "fp32 values")
         return np.frombuffer(data, dtype="<f4").astype(np.float32).reshape(shape)
 
     def max_error(self, values: np.ndarray, *, channel_axis: int | None) -> np.ndarray:
@@ -87,7 +88,7 @@ class Float16Values(ValueCoding):
         return np.ascontiguousarray(values, dtype="<f2").tobytes()
 
     def decode(self, data: bytes, *, shape: tuple[int, ...], channel_axis: int | None) -> np.ndarray:
-        _expect(data, 2 * int(np.prod(shape)), "fp16 values")
+        _expect(data, 2 * math.prod(shape), "fp16 values")
         return np.frombuffer(data, dtype="<f2").astype(np.float32).reshape(shape)
 
     def max_error(self, values: np.ndarray, *, channel_axis: int | None) -> np.ndarray:
@@ -126,7 +127,7 @@ class Int8Values(ValueCoding):
 
     def decode(self, data: bytes, *, shape: tuple[int, ...], channel_axis: int | None) -> np.ndarray:
         channels = 1 if channel_axis is None or not shape else shape[channel_axis]
-        _expect(data, 4 * channels + int(np.prod(shape)), "int8 values with scales")
+        _expect(data, 4 * channels + math.prod(shape), "int8 values with scales")
         scales = np.frombuffer(data[: 4 * channels], dtype="<f4").astype(np.float32)
         if not (np.isfinite(scales).all() and (scales > 0).all()):
             raise ValueDecodeError("int8 scales must be finite and positive")

@@ -152,7 +152,7 @@ def test_other_compression_methods_and_crowded_zips(tmp_path, capsys):
     _zip(tmp_path / "bz2.npz", members, method=zipfile.ZIP_BZIP2)
     _refused(capsys, tmp_path / "bz2.npz", "compression method 12")
     _zip(tmp_path / "crowded.npz", {**members, **{f"pad{i}.npy": b"" for i in range(100)}})
-    _refused(capsys, tmp_path / "crowded.npz", "112 entries")
+    _refused(capsys, tmp_path / "crowded.npz", f"{len(members) + 100} entries")
 
 
 @pytest.mark.parametrize("text, needle", [

@@ -8,11 +8,11 @@ from fuzz_checkpoints import overrides_target, state_target, weights_target
 from fuzz_core import Target
 from fuzz_files import json_target, pcd_target, yaml_target
 from fuzz_npz import predictions_target
-from fuzz_wire import wire_target
+from fuzz_wire import gate_target, wire_target
 
 BUILDERS = {"pcd": pcd_target, "yaml": yaml_target, "json": json_target, "predictions-npz": predictions_target,
             "checkpoint-weights": weights_target, "checkpoint-state": state_target, "key=value": overrides_target,
-            "wire-frame": wire_target}
+            "wire-frame": wire_target, "gate-frame": gate_target}
 
 
 def build_targets(work: Path, names: list[str] | None = None) -> dict[str, Target]:

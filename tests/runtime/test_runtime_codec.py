@@ -123,3 +123,25 @@ def test_malformed_frames_are_rejected() -> None:
     assert err.value.reason == "crc"
     with pytest.raises(MalformedMessage):
         codec.decode(b"")
+
+
+@pytest.mark.parametrize("nd_shape, dims", [
+    (0, (2**32 - 1,) * 4),  # the product wraps to 0 in int64
+    (0, (2**16,) * 4),  # 2^64: wraps to 0
+    (0, (2**32 - 1, 2**32 - 1, 0, 0)),  # empty, but not addressable
+    (0, (2**20, 2**20)),  # no overflow, far more than the frame holds
+    (3, (2**32 - 1, 2**32 - 1, 2**32 - 1, 0, 4)),  # a sparse message's dense shape beyond MAX_DENSE_ELEMENTS
+])
+def test_dimension_products_are_checked_against_the_frame_before_allocation(nd_shape, dims) -> None:
+    import struct
+    import zlib
+
+    from bm2cp.runtime.codec import _HEADER, MAGIC, VERSION
+
+    pose = np.eye(4)[:3].reshape(-1).tolist()
+    head = _HEADER.pack(MAGIC, VERSION, 1, 0, 0, 1 if nd_shape else 0, nd_shape, len(dims) - nd_shape, 1, 0, 5, 7,
+                        *pose, 0, 0, 0)
+    frame = head + struct.pack(f"<{len(dims)}I", *dims)
+    frame += struct.pack("<I", zlib.crc32(frame))
+    with pytest.raises(MalformedMessage, match="elements"):
+        Codec().decode(frame)

@@ -41,6 +41,8 @@ distill:               # disconet's early-fusion teacher (DistillConfig; weight:
 fusion:
   attention_heads: 4
   fcooper_stage: pillars   # fcooper/max: max over pillar features before the backbone (F-Cooper VFF); backbone = OpenCOOD's
+  multiscale: false        # true: fuse at every backbone stage, as the BM2CP / Where2comm releases (FusionConfig)
+  multiscale_shortcut: false  # true (with multiscale): the releases' dense levels 1-2 from the unmasked map, counted
   when2com:            # When2com handshake (original mrms_when2com.yml; OpenCOOD-style dair_when2com.yaml)
     query_size: 32
     key_size: 128               # the field's 256 at 256 channels, narrowed with the lite map

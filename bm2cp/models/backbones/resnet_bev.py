@@ -17,6 +17,12 @@ frame, so the views of one car disagree by up to twice the offset. Here the tran
 the feature belongs to, so it can interpolate symmetrically (it holds the k = u taps as a subset). With an
 output stride of 1 (lite) every stage is then centred exactly; with output stride T > 1 (full) all stages
 share one offset of half an input cell (T = 2: 0.2 m), which an odd-kernel stride-2 conv cannot avoid.
+
+Two halves (HEAL's ``get_multiscale_feature`` / ``decode_multiscale_feature``), for a collaboration that fuses
+at every stage (:mod:`bm2cp.models.multiscale`): :meth:`ResNetBEVBackbone.stage_maps` runs some of the stages
+and returns each one's output (level ``l``: ``filters[l]`` channels at cumulative stride ``level_strides[l]``
+of the input grid), :meth:`ResNetBEVBackbone.decode_levels` runs the deblocks, the concat and the shrink
+header on L level maps. ``forward_maps`` computes the one on the other.
 """
 
 from __future__ import annotations
@@ -136,24 +142,66 @@ class ResNetBEVBackbone(BEVBackbone):
             )
             self.out_channels = shrink_channels
 
+    @property
+    def num_levels(self) -> int:
+        return len(self.stages)
+
+    @property
+    def level_channels(self) -> tuple[int, ...]:
+        """Channels of each stage's output (the ``filters``)."""
+        return tuple(int(stage[-1].conv2.out_channels) for stage in self.stages)
+
+    @property
+    def level_strides(self) -> tuple[int, ...]:
+        """Cumulative stride of each stage's output on the input grid (lite: 1, 2, 4; full: 2, 4, 8)."""
+        out, cum = [], 1
+        for stage in self.stages:
+            cum *= int(stage[0].conv1.stride[0])
+            out.append(cum)
+        return tuple(out)
+
+    def stage_maps(self, x: torch.Tensor, *, first: int = 0, last: int | None = None) -> list[torch.Tensor]:
+        """Stages ``first`` .. ``last - 1`` (default: to the end) on ``x``, the input of stage ``first``
+        ((N, C_in, ny, nx) for stage 0, else the output of stage ``first - 1``); returns each one's output,
+        level ``l`` (N, filters[l], ny / level_strides[l], nx / level_strides[l])."""
+        out = []
+        for stage in self.stages[first:last]:
+            x = stage(x)
+            out.append(x)
+        return out
+
+    def decode_levels(self, levels: Sequence[torch.Tensor]) -> torch.Tensor:
+        """Deblocks, concat and shrink header on the L level maps (as :meth:`stage_maps` returns them for
+        stage 0 on): (N, out_channels, ny / stride, nx / stride)."""
+        if len(levels) != len(self.deblocks):
+            raise ValueError(f"{len(levels)} level maps for a backbone of {len(self.deblocks)} stages")
+        return self.shrink(torch.cat([deblock(x) for deblock, x in zip(self.deblocks, levels)], dim=1))
+
     def forward_maps(self, x: torch.Tensor) -> torch.Tensor:
-        """The network on a plain (N, C_in, ny, nx) tensor."""
+        """The network on a plain (N, C_in, ny, nx) tensor: ``decode_levels(stage_maps(x))``, each deblock run
+        right after its stage (the order of every single-scale model so far: the same values either way, and in
+        this order the backward pass sums a stage output's three gradients as it always has, to the last bit)."""
         ups = []
         for stage, deblock in zip(self.stages, self.deblocks):
             x = stage(x)
             ups.append(deblock(x))
         return self.shrink(torch.cat(ups, dim=1))
 
-    def forward(self, features: AgentFeatures) -> AgentFeatures:
-        s = self.stride
-        pool = (lambda t: t) if s == 1 else (lambda t: F.max_pool2d(t, s))
+    @staticmethod
+    def on_grid(features: AgentFeatures, bev: torch.Tensor, stride: int) -> AgentFeatures:
+        """``bev`` (a map of ``features`` downsampled ``stride`` times) as :class:`AgentFeatures` on that grid:
+        ``valid`` copied, ``occupancy`` / ``modality`` max-pooled by ``stride``."""
+        pool = (lambda t: t) if stride == 1 else (lambda t: F.max_pool2d(t, stride))
         modality = None
         if features.modality is not None:
             modality = pool(features.modality.float()).long()
         return AgentFeatures(
-            bev=self.forward_maps(features.bev),
-            grid=features.grid.downsample(s),
+            bev=bev,
+            grid=features.grid.downsample(stride),
             valid=features.valid,
             occupancy=pool(features.occupancy),
             modality=modality,
         )
+
+    def forward(self, features: AgentFeatures) -> AgentFeatures:
+        return self.on_grid(features, self.forward_maps(features.bev), self.stride)

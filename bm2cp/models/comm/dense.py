@@ -13,6 +13,7 @@ class DenseCommunication(Communication):
     """Send all cells; ``mask`` is 1 for the ego and for every valid collaborator."""
 
     needs_confidence = False
+    reads_maps = False
 
     def forward(
         self,

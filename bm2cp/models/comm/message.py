@@ -34,6 +34,9 @@ class Message:
         indices: optional (K,) int64 flat indices of sparse values (bev: ``iy * nx + ix`` on the sender grid).
         shape: the dense shape the sparse values scatter into (bev: ``(C, ny, nx)``); ``()`` when dense.
         transform: optional (4, 4) float32 sender -> receiver LiDAR transform from the shared poses.
+        level: the backbone level a bev message's values belong to (:mod:`bm2cp.models.multiscale`; its grid is
+            the sender's level-``level`` grid); 0 for every other message. Only the multi-scale fusion's
+            shortcut variant sends levels above 0 (dense). Not carried by the runtime codec (which refuses it).
     """
 
     sender: int
@@ -43,6 +46,7 @@ class Message:
     indices: torch.Tensor | None = None
     shape: tuple[int, ...] = ()
     transform: torch.Tensor | None = None
+    level: int = 0
 
     def __post_init__(self) -> None:
         if self.indices is not None:

@@ -20,6 +20,7 @@ class OccupiedCommunication(Communication):
     """Send the occupied cells; ``mask`` is 1 on every ego cell and on each valid collaborator's occupied cells."""
 
     needs_confidence = False
+    reads_maps = False  # occupancy only
 
     def forward(
         self,

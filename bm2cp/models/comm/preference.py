@@ -49,6 +49,7 @@ class PreferenceCommunication(Communication):
         super().__init__()
         self.importance = importance
         self.needs_confidence = importance is None
+        self.reads_maps = importance is not None  # its own head scores the maps
         by_category = {
             CellModality.NORMAL: normal_threshold,
             CellModality.CAMERA: camera_threshold,

@@ -6,8 +6,9 @@ agent's own features (given by the detector), optionally smoothed by a normalise
 time; in training a random top-K (K ~ U(0, 1) * cells per agent, as the authors' code) so the fusion learns
 from every sparsity level. The ego sends nothing and fuses all its own cells; an agent without valid
 features sends nothing. Selection is a hard mask (no gradient through it, as in Where2comm).
-Choice: single-scale selection on the backbone output, the configuration of Where2comm without its
-multi-scale option.
+Choice: the selection is made on the head's grid. Single scale (default): the backbone output is sent, the
+configuration of Where2comm without its multi-scale option; with ``fusion.multiscale`` the same cells of the
+first stage's output (level 0) are sent, as the release does (:mod:`bm2cp.models.multiscale`).
 """
 
 from __future__ import annotations
@@ -38,6 +39,7 @@ class Where2commCommunication(Communication):
     """
 
     needs_confidence = True
+    reads_maps = False  # the confidence maps only
 
     def __init__(
         self, *, threshold: float = 0.01, smooth_kernel: int = 5, smooth_sigma: float = 1.0,
