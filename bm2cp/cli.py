@@ -1,7 +1,10 @@
 """The `bm2cp` command: one entry point, one module per subcommand under `bm2cp.commands`.
 
 Each command module defines `NAME`, `HELP`, `add_arguments(parser)` and `run(args) -> int`. Exit codes:
-0 success, 1 the job ran but found problems (e.g. `check-dataset` found errors), 2 bad input or usage.
+0 success, 1 the job ran but found problems (e.g. `check-dataset` found errors), 2 bad input or usage, or an
+operating-system error (one line naming the file: a name too long, an unreadable folder, a full disk, a file
+size limit), 128 + N ended by signal N (SIGTERM, SIGINT, SIGHUP): every process the command started is
+stopped first (:mod:`bm2cp.processes`).
 """
 
 from __future__ import annotations
@@ -12,6 +15,7 @@ import sys
 from types import ModuleType
 
 from bm2cp.errors import BM2CPError
+from bm2cp.processes import Terminated, ending_children_on_signals, signal_name
 
 # Module names under bm2cp.commands, in the order `--help` lists them.
 COMMANDS = ("demo", "simulate", "check_dataset", "train", "eval", "score", "compare", "replay", "visualize")
@@ -62,13 +66,34 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return 2
     try:
-        return int(args._run(args) or 0)
+        with ending_children_on_signals():
+            return int(args._run(args) or 0)
     except BM2CPError as exc:
         print(f"bm2cp {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except OSError as exc:  # what a command did not turn into a BM2CPError: one line naming the file
+        print(f"bm2cp {args.command}: error: {os_error_text(exc)}", file=sys.stderr)
+        return 2
+    except Terminated as exc:
+        print(f"bm2cp {args.command}: stopped by {signal_name(exc.signum)}", file=sys.stderr)
+        return 128 + exc.signum
     except KeyboardInterrupt:
         print(f"bm2cp {args.command}: interrupted", file=sys.stderr)
         return 130
+
+
+def _shown_name(name: object, limit: int = 160) -> str:
+    text = str(name)
+    return text if len(text) <= limit else f"{text[:limit // 2]}...{text[-limit // 2:]}"
+
+
+def os_error_text(exc: OSError) -> str:
+    """``FILE: problem`` (``FILE -> OTHER`` for a rename) for an OS error, on one line of bounded length."""
+    problem = " ".join((exc.strerror or str(exc) or type(exc).__name__).split())
+    if exc.filename is None:
+        return f"{problem} (errno {exc.errno})" if exc.errno else problem
+    where = _shown_name(exc.filename) + (f" -> {_shown_name(exc.filename2)}" if exc.filename2 else "")
+    return f"{where}: {problem}"
 
 
 if __name__ == "__main__":

@@ -4,12 +4,19 @@
 or a value of the wrong type raises :class:`ConfigError` naming the key and the file. Fields whose name ends in
 ``_path`` or ``_dir`` are resolved relative to the config file's folder. ``dump_config`` writes the resolved
 config (e.g. into a run folder) so that a run can be reproduced from it alone.
+
+Value ranges are declared on the fields themselves: ``x: float = ranged(0.5, ge=0, le=1)`` (a
+:class:`Range` in the field's ``metadata["range"]``). The loader checks every given value against its field's
+range (each item of a list / tuple, each value of a mapping; ``None`` switches an optional setting off and is
+not checked) before the dataclass is built, and an out-of-range value raises :class:`ConfigError` naming the
+key and the file. ``__post_init__`` keeps only the checks that relate several fields.
 """
 
 from __future__ import annotations
 
 import copy
 import dataclasses
+import functools
 import math
 import re
 import reprlib
@@ -20,7 +27,7 @@ from typing import Any, TypeVar
 
 import yaml
 
-from bm2cp.data.io.files import atomic_write_bytes
+from bm2cp.data.io.files import atomic_write_bytes, read_regular
 from bm2cp.errors import ConfigError
 
 T = TypeVar("T")
@@ -184,13 +191,100 @@ def yaml_problem(exc: yaml.YAMLError) -> str:
     return " ".join(f"{problem}{where}".split())
 
 
+@dataclasses.dataclass(frozen=True)
+class Range:
+    """The numbers a setting may take: from ``low`` to ``high``, each end closed unless ``low_open`` /
+    ``high_open`` (``None``: no bound on that side)."""
+
+    low: float | None = None
+    high: float | None = None
+    low_open: bool = False
+    high_open: bool = False
+
+    def admits(self, value: float) -> bool:
+        if not math.isfinite(value):
+            return False
+        if self.low is not None and (value <= self.low if self.low_open else value < self.low):
+            return False
+        return self.high is None or (value < self.high if self.high_open else value <= self.high)
+
+    def __str__(self) -> str:
+        low = "-inf" if self.low is None else _number_text(self.low)
+        high = "inf" if self.high is None else _number_text(self.high)
+        left = "(" if self.low_open or self.low is None else "["
+        right = ")" if self.high_open or self.high is None else "]"
+        return f"{left}{low}, {high}{right}"
+
+    def check(self, value: Any, key: str) -> None:
+        """ConfigError naming ``key`` unless ``value`` (a number, or a list / tuple / mapping of them; ``None``
+        passes) lies in the range."""
+        if value is None or isinstance(value, (bool, str)):
+            return
+        if isinstance(value, (list, tuple)):
+            for i, item in enumerate(value):
+                self.check(item, f"{key}[{i}]")
+        elif isinstance(value, dict):
+            for name, item in value.items():
+                self.check(item, f"{key}.{name}")
+        elif isinstance(value, (int, float)) and not self.admits(value):
+            raise ConfigError(f"{key}: {short_repr(value)} is out of range, must be in {self}")
+
+
+def _number_text(x: float) -> str:
+    return str(int(x)) if float(x).is_integer() and abs(x) < 1e16 else repr(float(x))
+
+
+def ranged(default: Any = dataclasses.MISSING, *, ge: float | None = None, gt: float | None = None,
+           le: float | None = None, lt: float | None = None, default_factory: Any = dataclasses.MISSING) -> Any:
+    """A dataclass field whose values must lie in ``[ge, le]`` (``gt`` / ``lt``: open ends); the strict loader
+    checks it (module docstring). Use in place of ``dataclasses.field``: ``x: int = ranged(4, ge=1, le=64)``."""
+    if ge is not None and gt is not None or le is not None and lt is not None:
+        raise TypeError("ranged: give at most one of ge / gt and one of le / lt")
+    bounds = Range(low=ge if gt is None else gt, high=le if lt is None else lt, low_open=gt is not None,
+                   high_open=lt is not None)
+    return dataclasses.field(default=default, default_factory=default_factory, metadata={"range": bounds})
+
+
+def field_range(cls: type, name: str) -> Range | None:
+    """The :class:`Range` declared on field ``name`` of dataclass ``cls`` (``None``: no range)."""
+    for f in dataclasses.fields(cls):
+        if f.name == name:
+            return f.metadata.get("range")
+    raise KeyError(name)
+
+
+def ranged_settings(cfg: Any, prefix: str = "") -> list[tuple[str, Range, Any]]:
+    """``(dotted key, range, value)`` of every ranged field of the (nested) dataclass instance ``cfg``; items of
+    a list of dataclasses are keyed ``name[i]``."""
+    out: list[tuple[str, Range, Any]] = []
+    for f in dataclasses.fields(cfg):
+        key = f"{prefix}{f.name}"
+        value = getattr(cfg, f.name)
+        if "range" in f.metadata:
+            out.append((key, f.metadata["range"], value))
+        if dataclasses.is_dataclass(value):
+            out += ranged_settings(value, f"{key}.")
+        elif isinstance(value, (list, tuple)):
+            for i, item in enumerate(value):
+                if dataclasses.is_dataclass(item):
+                    out += ranged_settings(item, f"{key}[{i}].")
+    return out
+
+
+_type_hints = functools.lru_cache(maxsize=None)(typing.get_type_hints)
+
+
 def _from_dict(cls: type[T], data: dict, where: str) -> T:
-    hints = typing.get_type_hints(cls)
+    hints = _type_hints(cls)
     fields = {f.name: f for f in dataclasses.fields(cls)}
     unknown = sorted(set(data) - set(fields))
     if unknown:
         raise ConfigError(f"{where}: unknown key(s) {short_repr(unknown)}; known keys: {sorted(fields)}")
     kwargs = {k: _coerce(v, hints[k], f"{where}.{k}" if where else k) for k, v in data.items()}
+    for k, v in kwargs.items():  # before the dataclass is built: its __post_init__ sees values in range
+        bounds = fields[k].metadata.get("range")
+        if bounds is not None:
+            bounds.check(v, f"{where}.{k}" if where else k)
     try:
         return cls(**kwargs)
     except TypeError as exc:
@@ -236,14 +330,15 @@ def _resolve_paths(data: Any, base: Path) -> Any:
     return data
 
 
+def _config_file_error(path: Path, problem: str) -> ConfigError:
+    return ConfigError(f"{path}: cannot read config ({problem})")
+
+
 def read_yaml_mapping(path: str | Path) -> dict:
     """Read a YAML file that must hold a mapping; errors name the file."""
     p = Path(path)
-    try:
-        with open(p, "rb") as fh:
-            raw = fh.read(MAX_TEXT + 1)  # bounded: a config is a few KB, never a device or a data file
-    except OSError as exc:
-        raise ConfigError(f"{p}: cannot read config ({exc.strerror})") from None
+    # a regular file of at most MAX_TEXT bytes: a config is a few KB, never a FIFO, a device or a data file
+    raw = read_regular(p, "config", max_bytes=MAX_TEXT, error=_config_file_error)
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
@@ -275,7 +370,8 @@ MAX_BASES = 4  # a leaf, its base, the base's base, ...: the packaged experiment
 
 def read_config_file(path: str | Path, *, depth: int = 0) -> dict:
     """A config file's mapping with its ``base:`` file(s) merged under it (mappings merge key by key, other
-    values replace), relative ``*_path`` / ``*_dir`` / ``root`` values resolved from each file's own folder."""
+    values replace), relative ``*_path`` / ``*_dir`` / ``root`` values resolved from each file's own folder.
+    ``base:`` is a path relative to the file, or ``bm2cp:<name>``, a packaged experiment."""
     p = Path(path)
     data = _resolve_paths(read_yaml_mapping(p), p.resolve().parent)
     if "base" not in data:
@@ -285,7 +381,25 @@ def read_config_file(path: str | Path, *, depth: int = 0) -> dict:
         raise ConfigError(f"{p}: base: expected the path of a base config file, got {short_repr(base)}")
     if depth >= MAX_BASES:
         raise ConfigError(f"{p}: base: more than {MAX_BASES} levels of base files (a cycle?)")
-    return merge_mappings(read_config_file(p.resolve().parent / base, depth=depth + 1), data)
+    return merge_mappings(read_config_file(_base_file(p, base), depth=depth + 1), data)
+
+
+#: ``base: bm2cp:<name>`` names a packaged experiment (``bm2cp:lite-bm2cp``, ``bm2cp:base/lite``), so a config
+#: outside the package can start from one.
+PACKAGED_BASE = "bm2cp:"
+_PACKAGED_NAME = re.compile(r"[A-Za-z0-9_-][A-Za-z0-9_.-]*(?:/[A-Za-z0-9_-][A-Za-z0-9_.-]*)?")
+
+
+def _base_file(config: Path, base: str) -> Path:
+    """The file of ``base:`` in ``config``: relative to its folder, or a packaged experiment (``bm2cp:NAME``)."""
+    if not base.startswith(PACKAGED_BASE):
+        return config.resolve().parent / base
+    name = base[len(PACKAGED_BASE):].removesuffix(".yaml")
+    path = Path(__file__).resolve().parent / "configs" / "experiments" / f"{name}.yaml"
+    if not _PACKAGED_NAME.fullmatch(name) or ".." in name or not path.is_file():
+        raise ConfigError(f"{config}: base: {short_repr(base)} is not a packaged experiment (bm2cp:<name>, "
+                          "e.g. bm2cp:lite-bm2cp; the names bm2cp train lists)")
+    return path
 
 
 def merge_mappings(base: dict, over: dict) -> dict:

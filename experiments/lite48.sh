@@ -34,9 +34,14 @@ case $cmd in
     mkdir -p "$runs"
     lane() {
       for m in $1; do
+        experiment=lite-$m extra=()
+        case $m in  # bm2cp_dropout[-dair]: lite-bm2cp[-dair] with sensor drop-out 0.1 / 0.1 (Table 2's second half)
+          bm2cp_dropout*) experiment=lite-bm2cp${m#bm2cp_dropout}
+            extra=(data.sensor_dropout.lidar_prob=0.1 data.sensor_dropout.camera_prob=0.1) ;;
+        esac
         echo "$(date -u +%FT%TZ) start $m commit $(git rev-parse --short HEAD) data $data" >> "$runs/RUNS.md"
-        $BM2CP train "lite-$m" "data.root=$data" data.num_workers=0 run.progress=false --out "$runs/$m" --resume \
-          >> "$runs/$m.train.log" 2>&1 && rc=0 || rc=$?
+        $BM2CP train "$experiment" "data.root=$data" data.num_workers=0 run.progress=false "${extra[@]}" \
+          --out "$runs/$m" --resume >> "$runs/$m.train.log" 2>&1 && rc=0 || rc=$?
         echo "$(date -u +%FT%TZ) end $m rc $rc" >> "$runs/RUNS.md"
       done
     }
@@ -54,6 +59,9 @@ case $cmd in
           late=late${m#no_fusion}
           [ -f "$out/$late.yaml" ] || $BM2CP eval "$runs/$m" "data.root=$data" --split test --fusion late \
             --save-predictions "$out/$late.npz" --out "$out/$late.yaml" > "$out/$late.eval.log" 2>&1 ;;
+        where2comm*)  # Where2comm's confidence threshold, chosen on validation
+          "$PY" experiments/comm_sweep.py "$runs/$m" "data.root=$data" --out "$out/${m}_sweep" \
+            --values 0.01 0.02 0.03 0.05 0.07 0.1 0.15 0.2 0.3 > "$out/${m}_sweep.md" ;;
         bm2cp*)
           # the hybrid-cell threshold, chosen on validation (the paper's 0 sends every hybrid cell)
           "$PY" experiments/comm_sweep.py "$runs/$m" "data.root=$data" --key model.params.preference.hybrid_threshold \
@@ -70,7 +78,13 @@ case $cmd in
           "$PY" experiments/camera_parts_probe.py "$runs/$m" "data.root=$depth_data" --split test \
             > "$out/${m}_camera_parts.txt"
           "$PY" experiments/camera_parts_probe.py "$runs/$m" "data.root=$data" --split test \
-            > "$out/${m}_filter.txt" ;;
+            > "$out/${m}_filter.txt"
+          mkdir -p "$out/${m}_table2"  # Table 2: the paper's 7 sensor rows (ego, nearby)
+          for s in ego=camera,nearby=lidar ego=camera,nearby=both ego=lidar,nearby=lidar ego=lidar,nearby=both \
+                   ego=both,nearby=camera ego=both,nearby=lidar ego=both,nearby=both; do
+            [ -f "$out/${m}_table2/$s.yaml" ] || $BM2CP eval "$runs/$m" "data.root=$data" --split test --sensors "$s" \
+              --out "$out/${m}_table2/$s.yaml" > /dev/null 2>&1
+          done ;;
       esac
     done
     ;;

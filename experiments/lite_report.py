@@ -11,7 +11,8 @@ method and ``late.yaml``; ``bm2cp_sendall.yaml``; ``where2comm_sweep/``, ``bm2cp
 ``noise/where2comm-<threshold>-<std>.yaml``; ``robust/<m>-<std>.yaml`` and ``robust/bm2cp-all-<std>.yaml`` (std 0 too)
 (``--pose-correction`` runs). AP is in percent; "log2 L0" is the paper's Comm (Sec. 4.1: log2 of the non-zero
 feature values a frame's collaborators send to the ego, ``communication.log2_l0``); "log2 values" counts every
-sent feature value, zeros included (``log2_value_elements``); KiB counts everything sent to the ego. Results
+sent feature value, zeros included (``log2_value_elements``); KiB counts everything sent to the ego; an AP with a
+bootstrap interval over scenes (``bm2cp eval`` writes ``ap_interval``) shows it in brackets. Results
 without an L0 count (written before it existed) show "n/a" there.
 """
 
@@ -79,7 +80,11 @@ class Results:
 
 
 def ap(r: dict, iou: str) -> str:
-    return f"{100 * r['ap'][iou]:.2f}"
+    """AP in percent, with its bootstrap 95 % interval when the result has one (``ap_interval``)."""
+    text = f"{100 * r['ap'][iou]:.2f}"
+    interval = r.get("ap_interval") or {}
+    lo, hi = (interval.get("lower") or {}).get(iou), (interval.get("upper") or {}).get(iou)
+    return text if lo is None or hi is None else f"{text} [{100 * lo:.1f}, {100 * hi:.1f}]"
 
 
 def row(label: str, r: dict, extra: str = "") -> str:

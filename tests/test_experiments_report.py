@@ -177,3 +177,12 @@ def test_sweep_sets_every_repeated_key_to_the_value() -> None:
     cmd = sweep.eval_command("bm2cp", Path("runs/bm2cp"), "validate", keys, "0.7", ["data.root=d"], Path("o.yaml"))
     assert cmd == ["bm2cp", "eval", "runs/bm2cp", "--split", "validate", f"{keys[0]}=0.7", f"{keys[1]}=0.7",
                    "data.root=d", "--out", "o.yaml"]
+
+
+def test_report_shows_bootstrap_intervals_when_a_result_has_them(tmp_path: Path) -> None:
+    interval = {"lower": {"0.3": 0.68, "0.5": 0.55, "0.7": 0.25}, "upper": {"0.3": 0.72, "0.5": 0.65, "0.7": 0.35}}
+    _result(tmp_path / "bm2cp.yaml", (0.7, 0.6, 0.3), log2=17.0, kib=512.0, l0=16.0, ap_interval=interval)
+    _result(tmp_path / "no_fusion.yaml", (0.5, 0.4, 0.1))
+    text = _report(tmp_path)
+    assert "| bm2cp | 70.00 [68.0, 72.0] | 60.00 [55.0, 65.0] | 30.00 [25.0, 35.0] | 17.00 | 16.00 | 512.0 |" in text
+    assert "| no_fusion | 50.00 | 40.00 | 10.00 |" in text

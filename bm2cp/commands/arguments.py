@@ -54,3 +54,19 @@ def add_bootstrap_arguments(parser: argparse.ArgumentParser) -> None:
                         f"(default {DEFAULT_REPLICATES}; 0: no interval)")
     parser.add_argument("--bootstrap-seed", type=non_negative_int, default=DEFAULT_SEED, metavar="S",
                         help=f"seed of the bootstrap's draws (default {DEFAULT_SEED})")
+
+
+def add_import_argument(parser: argparse.ArgumentParser) -> None:
+    """``--import MODULE`` (repeatable): a module of another package to import first, whose import registers
+    methods or parts (:mod:`bm2cp.plugins`); collected in ``args.imports``."""
+    parser.add_argument("--import", dest="imports", action="append", default=[], metavar="MODULE",
+                        help="import MODULE first: a module of another package that registers methods or parts "
+                        "(repeatable; kept in the run's config like the experiment's imports:)")
+
+
+def apply_imports(cfg, imports: list[str]) -> None:
+    """Import ``imports`` (``--import``) and add them to ``cfg.imports`` (an ExperimentConfig), after its own."""
+    from bm2cp.plugins import import_modules, merged
+
+    import_modules(imports, where="--import")
+    cfg.imports = merged(cfg.imports, imports)

@@ -17,7 +17,8 @@ the paper's Comm column). The result is printed as a table and written to --out 
 <run>/eval/<split>[...].yaml for a run, else ./eval/<checkpoint name>/<split>[...].yaml in the working
 directory). --save-predictions writes the evaluator's predictions file (bm2cp score reads it); --viz N draws
 the first N frames in BEV (GT green, detections red) next to the result file. Output paths, the checkpoint and
-the settings are checked before any inference.
+the settings are checked before any inference. The modules the checkpoint's stored config imports (a method or
+part of another package, bm2cp.plugins) are imported first; --import MODULE adds one.
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from bm2cp.commands.arguments import add_bootstrap_arguments, number, positive_int
+from bm2cp.commands.arguments import add_bootstrap_arguments, add_import_argument, number, positive_int
 from bm2cp.errors import ConfigError
 
 NAME = "eval"
@@ -64,6 +65,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--batch-size", type=positive_int, default=None, help="default: the training batch size")
     parser.add_argument("--device", default=None, help="auto, cpu, cuda, cuda:<i> (default: the config's)")
     parser.add_argument("--out", type=Path, default=None, metavar="RESULT", help="result file (.yaml / .json)")
+    add_import_argument(parser)
 
 
 def _tagged_name(split: str, args: argparse.Namespace) -> str:
@@ -104,7 +106,7 @@ def run(args: argparse.Namespace) -> int:
                           global_sort=not args.per_frame_order, bootstrap=args.bootstrap,
                           bootstrap_seed=args.bootstrap_seed, batch_size=args.batch_size, device=args.device,
                           viz=args.viz, save_predictions=args.save_predictions, out=args.out,
-                          name=lambda split: _tagged_name(split, args))
+                          name=lambda split: _tagged_name(split, args), imports=list(args.imports))
     report = evaluate_checkpoint(request)
     if report is None:  # not rank 0 under torchrun
         return 0

@@ -9,7 +9,9 @@ the receiver's gate and decoded; the ego detects at each 10 Hz tick with what ar
 Writes the result (AP and communication, like ``bm2cp eval``, plus the wire summary: bytes on the wire,
 messages delivered / lost / late / dropped by reason, collaborators used, latency) to --out and one JSON line
 per frame to --log (default: next to the result). --save-predictions writes a file ``bm2cp score`` reads.
-The channel model and the clock are described in :mod:`bm2cp.runtime.replay`.
+The channel model and the clock are described in :mod:`bm2cp.runtime.replay`. The modules the checkpoint's
+stored config imports (a method or part of another package, bm2cp.plugins) are imported first, in every agent
+process too; --import MODULE adds one.
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ import math
 import sys
 from pathlib import Path
 
-from bm2cp.commands.arguments import number, positive_int
+from bm2cp.commands.arguments import add_import_argument, number, positive_int
 from bm2cp.errors import ConfigError
 
 NAME = "replay"
@@ -52,6 +54,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--save-predictions", type=Path, default=None, metavar="FILE")
     parser.add_argument("--out", type=Path, default=None, metavar="RESULT", help="result file (.yaml / .json)")
     parser.add_argument("--log", type=Path, default=None, metavar="FILE", help="per-frame log (.jsonl)")
+    add_import_argument(parser)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -65,7 +68,7 @@ def run(args: argparse.Namespace) -> int:
         rate_mbps=args.rate_mbps, latency_ms=args.latency_ms, jitter_ms=args.jitter_ms, loss=args.loss,
         deadline_ms=args.deadline_ms, compute_ms=args.compute_ms, key_file=args.key_file, frames=args.frames,
         seed=args.seed, device=args.device, save_predictions=args.save_predictions, out=args.out, log=args.log,
-        agents_as_processes=args.agents_as_processes, wait_s=args.wait_s))
+        agents_as_processes=args.agents_as_processes, wait_s=args.wait_s, imports=list(args.imports)))
     print(report.table)
     print(json.dumps(report.wire, indent=None), file=sys.stderr)
     print(f"wrote {report.result_path} and {report.log_path}", file=sys.stderr)

@@ -6,6 +6,7 @@ bm2cp/configs/experiments/). KEY=VALUE items override config entries (YAML value
     bm2cp train lite-bm2cp optim.epochs=5 data.root=data/opv2v-lite --out runs/bm2cp
     bm2cp train runs/bm2cp/config.yaml --out runs/bm2cp --resume      # continue after an interruption
     torchrun --nproc_per_node=4 -m bm2cp.cli train full-bm2cp-opv2v data.root=/data/OPV2V
+    bm2cp train my-experiment.yaml --import my_package.fusion   # a method or part of another package
 
 The run folder receives config.yaml (the resolved config), metrics.jsonl, train.log, tensorboard/ and
 checkpoints/ (safetensors weights + training state; best.json points at the best validation AP). --resume
@@ -23,8 +24,9 @@ import sys
 from importlib import resources
 from pathlib import Path
 
+from bm2cp.commands.arguments import add_import_argument, apply_imports
 from bm2cp.engine.distributed import env_dist_info
-from bm2cp.engine.experiment import load_experiment
+from bm2cp.engine.experiment import check_model_params, load_experiment
 from bm2cp.errors import ConfigError
 
 NAME = "train"
@@ -56,6 +58,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--resume", action="store_true",
                         help="continue the run in the run folder from its last checkpoint (starts fresh when "
                         "there is none)")
+    add_import_argument(parser)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -66,6 +69,8 @@ def run(args: argparse.Namespace) -> int:
             raise ConfigError(f"argument {item!r}: expected KEY=VALUE (did you mean a flag?)")
     path = resolve_config(args.config)
     cfg = load_experiment(path, args.overrides)
+    apply_imports(cfg, args.imports)
+    check_model_params(cfg, str(path))  # model settings and their ranges, before anything is built
     if args.out is not None:
         cfg.run.out_dir = str(args.out)
     summary = train(cfg, run_dir=Path(cfg.run.out_dir), resume=args.resume, config_file=path)

@@ -17,6 +17,7 @@ from pathlib import Path
 from bm2cp.data.datasets import open_dataset
 from bm2cp.data.io import write_image
 from bm2cp.errors import ConfigError
+from bm2cp.output_paths import check_output_folder
 from bm2cp.viz.frame_viz import bev_image, camera_mosaic, depth_mosaic
 
 NAME = "visualize"
@@ -33,6 +34,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    check_output_folder(args.out, "--out")  # an existing file, a folder that cannot be written: before any reading
     reader = open_dataset(args.dataset)
     index = reader.index()
     scenarios = index.timestamps.get(args.split, {})

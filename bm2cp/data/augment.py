@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from bm2cp.config import ranged
 from bm2cp.data.sample import CooperativeSample
 from bm2cp.data.types import AgentFrame, CameraView
 from bm2cp.errors import ConfigError
@@ -41,9 +42,9 @@ class AugmentConfig:
         scale_range: uniform scale drawn in ``[low, high]``.
     """
 
-    flip_prob: float = 0.5
-    rotation_deg: float = 45.0
-    scale_range: tuple[float, float] = (0.95, 1.05)
+    flip_prob: float = ranged(0.5, ge=0.0, le=1.0)
+    rotation_deg: float = ranged(45.0, ge=0.0, le=180.0)
+    scale_range: tuple[float, float] = ranged((0.95, 1.05), gt=0.0, le=10.0)
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.flip_prob <= 1.0:

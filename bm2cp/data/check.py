@@ -8,6 +8,11 @@ agent lacking some of the ego's frames, a missing ``data_protocol.yaml``. Each f
 one bad file never hides another. What a reader would leave out (sensor files without their frame YAML) and
 a split without frames are problems too. ``quick`` skips decoding point clouds and images (only their presence
 and image headers are checked); ``max_frames`` checks at most that many frames per split, spread evenly.
+
+What stands where a frame's file should be is checked as a file: a folder, a FIFO, a link loop or an unreadable
+file where a frame YAML, PCD or image is listed is a problem naming it (:func:`bm2cp.data.io.files.present`),
+never a missing sensor, and an OS error on a folder (unreadable, a name too long) is a problem of that folder.
+Scenario names that cannot be path components (:mod:`bm2cp.data.names`) are problems too.
 """
 
 from __future__ import annotations
@@ -24,6 +29,7 @@ from bm2cp.data.dair import DAIRReader, read_calib, read_labels
 from bm2cp.data.dair_fields import read_intrinsic
 from bm2cp.data.datasets import detect_format
 from bm2cp.data.io import image_size, read_depth_png, read_image, read_pcd, read_yaml
+from bm2cp.data.io.files import check_regular, os_problem, present
 from bm2cp.data.opv2v import OPV2VReader, sort_agent_folders
 from bm2cp.data.opv2v_fields import check_principal_point
 from bm2cp.errors import DataFormatError
@@ -78,6 +84,10 @@ class CheckReport:
     def error(self, exc: DataFormatError) -> None:
         self.problems.append(Issue(str(exc.path), exc.problem))
 
+    def os_error(self, exc: OSError, where: Path | str) -> None:
+        """An OS error met while checking ``where`` (the file it names, else ``where``) as a problem."""
+        self.problems.append(Issue(str(exc.filename or where), os_problem(exc)))
+
     def warn(self, path: Path | str, text: str) -> None:
         self.warnings.append(Issue(str(path), text))
 
@@ -127,44 +137,75 @@ def _check_opv2v(root: Path, report: CheckReport, max_frames: int | None, progre
     reader = OPV2VReader(root)
     for split in reader.splits():
         counts = report.splits.setdefault(split, SplitCounts())
-        frames: list[tuple[str, int, list[int]]] = []
-        for scenario in reader.scenarios(split):
+        frames: list[tuple[str, int, list[int], dict[int, set[int]]]] = []
+        try:
+            scenarios = reader.scenarios(split)
+            for exc in reader.bad_names(split):
+                report.error(exc)
+        except DataFormatError as exc:
+            report.error(exc)
+            scenarios = []
+        for scenario in scenarios:
             folder = root / split / scenario
             counts.scenarios += 1
-            if not (folder / "data_protocol.yaml").is_file():
-                report.warn(folder, "no data_protocol.yaml")
-            names = [p.name for p in folder.iterdir() if p.is_dir()]
-            for name in sorted(set(names) - set(sort_agent_folders(names))):
-                report.warn(folder / name, "folder name is not an agent id (ignored)")
-            ids = reader.agent_ids(split, scenario)
-            if not ids:
-                report.problem(folder, "scenario has no agent folders")
-                continue
-            stamps = {aid: reader.agent_timestamps(split, scenario, aid) for aid in ids}
-            ego_ts = stamps[ids[0]]
-            if not ego_ts:
-                report.problem(folder / str(ids[0]), "the first (ego) agent has no frame YAML")
-            for aid in ids[1:]:
-                lacking = sorted(set(ego_ts) - set(stamps[aid]))
-                if lacking:
-                    report.warn(folder / str(aid), f"lacks {len(lacking)} of the ego's frames "
-                                                   f"(first {lacking[0]:06d}); it is left out of those frames")
-            for exc in reader.left_out(split, scenario):
+            try:
+                listed = _check_opv2v_scenario(reader, split, scenario, report)
+            except DataFormatError as exc:
                 report.error(exc)
-            counts.frames += len(ego_ts)
-            frames += [(scenario, t, ids) for t in ego_ts]
+                continue
+            except OSError as exc:  # an unreadable folder, a name too long: a problem of the scenario
+                report.os_error(exc, folder)
+                continue
+            if listed is None:
+                continue
+            ids, stamps = listed
+            counts.frames += len(stamps[ids[0]])
+            frames += [(scenario, t, ids, stamps) for t in sorted(stamps[ids[0]])]
         if counts.frames == 0:
             report.problem(root / split, "split holds no frame (no scenario whose first agent has a frame YAML)")
         listings: dict[Path, dict[int, set[int]]] = {}
-        for scenario, t, ids in tqdm(_select(frames, max_frames), desc=f"check {split}", unit="frame",
-                                     disable=not progress, leave=False):
+        for scenario, t, ids, stamps in tqdm(_select(frames, max_frames), desc=f"check {split}", unit="frame",
+                                             disable=not progress, leave=False):
             counts.checked += 1
             for aid in ids:
                 folder = root / split / scenario / str(aid)
-                if folder not in listings:
-                    listings[folder] = _camera_files(folder)
-                if reader.frame_path(split, scenario, aid, t, ".yaml").is_file():
-                    _check_opv2v_agent(reader, split, scenario, aid, t, listings[folder], counts, report)
+                try:
+                    if folder not in listings:
+                        listings[folder] = _camera_files(folder)
+                    if t in stamps[aid]:  # listed: whatever stands under the YAML's name is checked as one
+                        _check_opv2v_agent(reader, split, scenario, aid, t, listings[folder], counts, report)
+                except DataFormatError as exc:
+                    report.error(exc)
+                except OSError as exc:
+                    report.os_error(exc, folder)
+
+
+def _check_opv2v_scenario(reader: OPV2VReader, split: str, scenario: str, report: CheckReport
+                          ) -> tuple[list[int], dict[int, set[int]]] | None:
+    """Agent ids and each agent's listed timestamps of one scenario (``None``: no agent), with its problems and
+    warnings reported."""
+    folder = reader.root / split / scenario
+    if not (folder / "data_protocol.yaml").is_file():
+        report.warn(folder, "no data_protocol.yaml")
+    names = [p.name for p in folder.iterdir() if p.is_dir()]
+    for name in sorted(set(names) - set(sort_agent_folders(names))):
+        report.warn(folder / name, "folder name is not an agent id (ignored)")
+    ids = reader.agent_ids(split, scenario)
+    if not ids:
+        report.problem(folder, "scenario has no agent folders")
+        return None
+    stamps = {aid: set(reader.agent_timestamps(split, scenario, aid)) for aid in ids}
+    ego_ts = stamps[ids[0]]
+    if not ego_ts:
+        report.problem(folder / str(ids[0]), "the first (ego) agent has no frame YAML")
+    for aid in ids[1:]:
+        lacking = sorted(ego_ts - stamps[aid])
+        if lacking:
+            report.warn(folder / str(aid), f"lacks {len(lacking)} of the ego's frames "
+                                           f"(first {lacking[0]:06d}); it is left out of those frames")
+    for exc in reader.left_out(split, scenario):
+        report.error(exc)
+    return ids, stamps
 
 
 def _camera_files(folder: Path) -> dict[int, set[int]]:
@@ -190,16 +231,7 @@ def _check_opv2v_agent(reader: OPV2VReader, split: str, scenario: str, aid: int,
     except DataFormatError as exc:
         report.error(exc)
     pcd = reader.frame_path(split, scenario, aid, t, ".pcd")
-    if not pcd.is_file():
-        report.warn(pcd, "no point cloud file (the agent has no LiDAR in this frame)")
-    elif not report.quick:
-        try:
-            n = len(read_pcd(pcd))
-            counts.points += n
-            if n == 0:
-                report.warn(pcd, "point cloud has no finite point")
-        except DataFormatError as exc:
-            report.error(exc)
+    _check_pcd(pcd, counts, report, warn_empty=True)
     files = camera_files.get(t, set())
     keys = set(reader.camera_indices(meta)) if meta is not None else set()
     for i in sorted(files | keys):
@@ -230,10 +262,28 @@ def _check_opv2v_agent(reader: OPV2VReader, split: str, scenario: str, aid: int,
         try:
             shape = read_image(image, check_size=size_check).shape[:2]
             depth = reader.frame_path(split, scenario, aid, t, f"_camera{i}_depth.png")
-            if depth.is_file() and read_depth_png(depth).shape != shape:
+            if present(depth) and read_depth_png(depth).shape != shape:
                 report.problem(depth, f"depth map size differs from the image's {shape}")
         except DataFormatError as exc:
             report.error(exc)
+
+
+def _check_pcd(pcd: Path, counts: SplitCounts, report: CheckReport, *, warn_empty: bool) -> None:
+    """A frame's point cloud: absent is a warning; anything else under its name is read (``quick``: checked to be
+    a regular file of a plausible size), and every failure is a problem naming it."""
+    if not present(pcd):
+        report.warn(pcd, "no point cloud file (the agent has no LiDAR in this frame)")
+        return
+    try:
+        if report.quick:
+            check_regular(pcd, "pcd")
+            return
+        n = len(read_pcd(pcd))
+        counts.points += n
+        if n == 0 and warn_empty:
+            report.warn(pcd, "point cloud has no finite point")
+    except DataFormatError as exc:
+        report.error(exc)
 
 
 # --------------------------------------------------------------------------------------------------- DAIR
@@ -254,7 +304,12 @@ def _check_dair(root: Path, report: CheckReport, max_frames: int | None, progres
         for _, fid in tqdm(_select(frames, max_frames), desc=f"check {split}", unit="frame",
                            disable=not progress, leave=False):
             counts.checked += 1
-            _check_dair_frame(reader, fid, counts, report)
+            try:
+                _check_dair_frame(reader, fid, counts, report)
+            except DataFormatError as exc:
+                report.error(exc)
+            except OSError as exc:  # a name too long, an unreadable folder
+                report.os_error(exc, root)
 
 
 def _check_dair_frame(reader: DAIRReader, fid: int, counts: SplitCounts, report: CheckReport) -> None:
@@ -278,23 +333,16 @@ def _check_dair_frame(reader: DAIRReader, fid: int, counts: SplitCounts, report:
     for side, agent_id, label in (("veh", 0, "veh_label"), ("inf", 1, "inf_label")):
         counts.agents.add(agent_id)
         counts.agent_frames += 1
-        if not p[label].is_file():
+        if not present(p[label]):
             report.warn(p[label], "no single-side label file")
         else:
             try:
                 read_labels(p[label], world=False)
             except DataFormatError as exc:
                 report.error(exc)
-        pcd = p[f"{side}_pcd"]
-        if not pcd.is_file():
-            report.warn(pcd, "no point cloud file (the agent has no LiDAR in this frame)")
-        elif not report.quick:
-            try:
-                counts.points += len(read_pcd(pcd))
-            except DataFormatError as exc:
-                report.error(exc)
+        _check_pcd(p[f"{side}_pcd"], counts, report, warn_empty=False)
         image = p[f"{side}_image"]
-        if not image.is_file():
+        if not present(image):
             report.warn(image, "no image file (the agent has no camera in this frame)")
             continue
         counts.cameras += 1
@@ -308,10 +356,9 @@ def _check_dair_frame(reader: DAIRReader, fid: int, counts: SplitCounts, report:
             read_calib(p[f"{side}_lidar_to_camera"])
         except DataFormatError as exc:
             report.error(exc)
-        if not report.quick:
-            try:
-                shape = read_image(image).shape
-                if camera is not None:
-                    camera.check_image(intrinsic, shape)
-            except DataFormatError as exc:
-                report.error(exc)
+        try:
+            shape = image_size(image) if report.quick else read_image(image).shape
+            if camera is not None:
+                camera.check_image(intrinsic, shape)
+        except DataFormatError as exc:
+            report.error(exc)

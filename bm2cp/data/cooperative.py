@@ -40,6 +40,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from bm2cp.config import ranged
 from bm2cp.data.sample import CooperativeSample
 from bm2cp.data.level_frames import ego_height_offset, shift_agent_frame, z_shift
 from bm2cp.data.sensors import SensorSetting, has_any_sensor
@@ -52,6 +53,10 @@ from bm2cp.geometry.poses import relative_transform
 LITE_PC_RANGE = (-51.2, -25.6, -3.0, 51.2, 25.6, 1.0)
 
 _U32 = 0xFFFFFFFF
+#: Largest localization noise std accepted: 100 m and 180 degrees, far beyond any study (the field's go to
+#: 0.6 m / 0.6 degrees); a larger std only scatters the collaborators over the map.
+MAX_NOISE_XY_M = 100.0
+MAX_NOISE_YAW_DEG = 180.0
 
 
 @dataclass(kw_only=True)
@@ -75,17 +80,17 @@ class CooperativeConfig:
             LiDAR's height (z only; :mod:`bm2cp.data.level_frames`), so that the pillar z range holds its road.
     """
 
-    comm_range: float = 70.0
-    max_agents: int = 5
-    pc_range: tuple[float, float, float, float, float, float] = LITE_PC_RANGE
-    ego_id: int | None = None
+    comm_range: float = ranged(70.0, gt=0.0, le=10_000.0)
+    max_agents: int = ranged(5, ge=1, le=64)
+    pc_range: tuple[float, float, float, float, float, float] = ranged(LITE_PC_RANGE, ge=-1000.0, le=1000.0)
+    ego_id: int | None = ranged(None, ge=-2**31, lt=2**31)
     random_ego_in_training: bool = True
-    noise_xy_std: float = 0.0
-    noise_yaw_std: float = 0.0
-    noise_seed: int = 0
-    time_delay: int = 0
+    noise_xy_std: float = ranged(0.0, ge=0.0, le=MAX_NOISE_XY_M)
+    noise_yaw_std: float = ranged(0.0, ge=0.0, le=MAX_NOISE_YAW_DEG)
+    noise_seed: int = ranged(0, ge=0, le=_U32)
+    time_delay: int = ranged(0, ge=0, le=1000)
     sensors: str = ""
-    max_cameras: int | None = None
+    max_cameras: int | None = ranged(None, ge=1, le=64)
     level_infrastructure: bool = True
 
     def __post_init__(self) -> None:

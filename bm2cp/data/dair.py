@@ -47,6 +47,7 @@ from bm2cp.data.dair_fields import (
     rotation_matrix,
 )
 from bm2cp.data.io import finite_array, read_image, read_json, read_pcd, require_key
+from bm2cp.data.io.files import present
 from bm2cp.data.types import VEHICLE_CLASSES, AgentFrame, CameraView, DatasetIndex, ScenarioFrame
 from bm2cp.errors import DataFormatError
 from bm2cp.geometry.boxes import boxes_to_corners, corners_to_boxes, transform_boxes
@@ -286,9 +287,10 @@ class DAIRReader:
                      "inf": read_labels(p["inf_label"], world=False, id_offset=_INFRA_ID_OFFSET)}
         agents = {}
         for agent_id, side, pose in ((0, "veh", veh_pose), (1, "inf", inf_pose)):
-            points = read_pcd(p[f"{side}_pcd"]) if load_points and p[f"{side}_pcd"].is_file() else None
+            # present, not is_file: a folder or FIFO where a sweep or image should be is an error, not "absent"
+            points = read_pcd(p[f"{side}_pcd"]) if load_points and present(p[f"{side}_pcd"]) else None
             cameras = None
-            if load_images and p[f"{side}_image"].is_file():
+            if load_images and present(p[f"{side}_image"]):
                 cameras = [self.load_camera(p[f"{side}_image"], p[f"{side}_intrinsic"], p[f"{side}_lidar_to_camera"])]
             b, ids, classes = boxes[side]
             agents[agent_id] = AgentFrame(agent_id=agent_id, lidar_pose=pose, points=points, cameras=cameras,

@@ -19,6 +19,7 @@ import numpy as np
 
 from bm2cp.data.io import finite_array, read_json, require_key
 from bm2cp.errors import DataFormatError
+from bm2cp.data.names import check_name
 
 INT64_MIN, INT64_MAX = -(2**63), 2**63 - 1
 #: Coordinates and translations (metres). World frames on Earth use at most UTM eastings / northings (< 1e7 m),
@@ -154,6 +155,8 @@ def record_frame_id(path: Path, k: int, rec: Any) -> int:
     scenario = rec.get("scenario")
     if scenario is not None and not (isinstance(scenario, str) and scenario):
         raise DataFormatError(path, f"{where}.scenario must be a non-empty string, got {describe(scenario)}")
+    if scenario is not None:
+        check_name(path, scenario, f"{where}.scenario")  # it names pictures and files: never a path escape
     offset = rec.get("system_error_offset")
     if offset is not None:
         if not isinstance(offset, dict):

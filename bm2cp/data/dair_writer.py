@@ -9,6 +9,7 @@ import numpy as np
 
 from bm2cp.data.dair import INF, SPLIT_FILES, VEH, DAIRReader, calib_dict, labels_json
 from bm2cp.data.io import write_image, write_json, write_pcd
+from bm2cp.data.names import check_name
 from bm2cp.data.types import AgentFrame, ScenarioFrame
 from bm2cp.geometry.boxes import transform_boxes
 
@@ -85,7 +86,7 @@ class DAIRWriter:
             "vehicle_image_path": paths[VEH][0], "vehicle_pointcloud_path": paths[VEH][1],
             "infrastructure_image_path": paths[INF][0], "infrastructure_pointcloud_path": paths[INF][1],
             "cooperative_label_path": label_rel, "system_error_offset": {"delta_x": 0.0, "delta_y": 0.0},
-            "scenario": frame.scenario, "timestamp": int(frame.timestamp)}
+            "scenario": check_name(self.root, frame.scenario, "scenario"), "timestamp": int(frame.timestamp)}
         for ids_ in self._splits.values():
             ids_.discard(fid)
         self._splits[frame.split].add(fid)

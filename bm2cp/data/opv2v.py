@@ -41,6 +41,8 @@ from bm2cp.data.io import (EGO_CAR_BOX, finite_array, read_depth_png, read_image
 from bm2cp.data.opv2v_fields import (MAX_SPEED_KMH, carla_pose, check_principal_point, pinhole_intrinsic,
                                      rigid_transform, vehicle_fields)
 from bm2cp.data.types import AgentFrame, CameraView, DatasetIndex, ScenarioFrame
+from bm2cp.data.io.files import present
+from bm2cp.data.names import check_name, name_problem
 from bm2cp.errors import DataFormatError
 from bm2cp.geometry.poses import carla_matrix, matrix_to_carla, transform_points
 
@@ -145,7 +147,14 @@ class OPV2VReader:
         return [s for s in SPLITS if (self.root / s).is_dir()]
 
     def scenarios(self, split: str) -> list[str]:
-        return sorted(p.name for p in _entries(self.root / split) if p.is_dir())
+        """Scenario folders of ``split`` whose names are safe path components (:mod:`bm2cp.data.names`); the
+        others are left out and :meth:`bad_names` names them."""
+        return sorted(p.name for p in _entries(self.root / split) if p.is_dir() and name_problem(p.name) is None)
+
+    def bad_names(self, split: str) -> list[DataFormatError]:
+        """One problem per scenario folder of ``split`` that :meth:`scenarios` leaves out for its name."""
+        return [DataFormatError(p, f"scenario folder name {problem}; the folder is left out")
+                for p in sorted(_entries(self.root / split)) if p.is_dir() and (problem := name_problem(p.name))]
 
     def agent_ids(self, split: str, scenario: str) -> list[int]:
         folder = self.root / split / scenario
@@ -190,9 +199,9 @@ class OPV2VReader:
         return found
 
     def problems(self) -> list[DataFormatError]:
-        """:meth:`left_out` of every scenario of every split."""
-        return [p for split in self.splits() for scenario in self.scenarios(split)
-                for p in self.left_out(split, scenario)]
+        """:meth:`bad_names` and :meth:`left_out` of every scenario of every split."""
+        return [p for split in self.splits() for p in self.bad_names(split)] + [
+            p for split in self.splits() for scenario in self.scenarios(split) for p in self.left_out(split, scenario)]
 
     def index(self) -> DatasetIndex:
         """Every split, scenario and timestamp on disk (timestamps of each scenario's first agent). What it
@@ -202,6 +211,7 @@ class OPV2VReader:
         left_out: list[DataFormatError] = []
         for split in self.splits():
             timestamps[split] = {}
+            left_out += self.bad_names(split)
             for scenario in self.scenarios(split):
                 ids = self.agent_ids(split, scenario)
                 agents[scenario] = ids
@@ -219,20 +229,25 @@ class OPV2VReader:
         """
         folder = self.root / split / scenario / str(agent_id)
         stem = f"{timestamp:06d}"
-        if not (folder / f"{stem}.yaml").is_file():
-            stem = next((s for s in (f"{timestamp:05d}", str(timestamp)) if (folder / f"{s}.yaml").is_file()), stem)
+        if not present(folder / f"{stem}.yaml"):
+            # other zero-padded widths (the listing takes any stem of up to 18 digits, e.g. 7-digit ones)
+            widths = [f"{timestamp:05d}", str(timestamp)] + [f"{timestamp:0{w}d}" for w in range(7, 19)]
+            stem = next((s for s in widths if present(folder / f"{s}.yaml")), stem)
         return folder / f"{stem}{suffix}"
 
     # ------------------------------------------------------------------------------------------- loading
     def load(self, split: str, scenario: str, timestamp: int, *, load_points: bool = True,
              load_images: bool = True) -> ScenarioFrame:
         """All agents of a scenario that have ``timestamp``, in dataset order."""
+        check_name(self.root / split, scenario, "scenario")
         folder = self.root / split / scenario
         if not folder.is_dir():
             raise DataFormatError(folder, "scenario folder not found")
         agents = {}
         for aid in self.agent_ids(split, scenario):
-            if self.frame_path(split, scenario, aid, timestamp, ".yaml").is_file():
+            # present, not is_file: a folder, FIFO or broken link where a frame YAML should be is an error of
+            # that agent, never a silent change of the ego
+            if present(self.frame_path(split, scenario, aid, timestamp, ".yaml")):
                 agents[aid] = self.load_agent(split, scenario, aid, timestamp, load_points=load_points,
                                               load_images=load_images)
         if not agents:
@@ -254,7 +269,7 @@ class OPV2VReader:
 
         points = None
         pcd = self.frame_path(split, scenario, agent_id, timestamp, ".pcd")
-        if load_points and pcd.is_file():
+        if load_points and present(pcd):
             points = read_pcd(pcd)
             points[:, 1] = -points[:, 1]
             if self.drop_ego_points and not is_rsu:
@@ -293,14 +308,14 @@ class OPV2VReader:
     def _load_camera(self, split: str, scenario: str, agent_id: int, timestamp: int, i: int, meta: dict,
                      lidar_pose: np.ndarray) -> CameraView | None:
         image_path = self.frame_path(split, scenario, agent_id, timestamp, f"_camera{i}.png")
-        if not image_path.is_file():
+        if not present(image_path):
             return None  # some scenes lack camera files: the camera is absent
         ypath = self.frame_path(split, scenario, agent_id, timestamp, ".yaml")
         intrinsic, cam_to_lidar = self.camera_calibration(ypath, meta, i, lidar_pose)
         depth_path = self.frame_path(split, scenario, agent_id, timestamp, f"_camera{i}_depth.png")
         image = read_image(image_path, check_size=lambda hw: check_principal_point(image_path, ypath, f"camera{i}",
                                                                                    intrinsic, hw))
-        depth = read_depth_png(depth_path) if depth_path.is_file() else None
+        depth = read_depth_png(depth_path) if present(depth_path) else None
         if depth is not None and depth.shape != image.shape[:2]:
             raise DataFormatError(depth_path, f"depth map {depth.shape} does not match image {image.shape[:2]}")
         return CameraView(name=f"camera{i}", image=image, intrinsic=intrinsic, cam_to_lidar=cam_to_lidar,
@@ -331,7 +346,8 @@ class OPV2VWriter:
 
     def write_protocol(self, split: str, scenario: str, data: dict) -> None:
         """Write ``<root>/<split>/<scenario>/data_protocol.yaml`` (simulator settings; no loader reads it)."""
-        write_yaml(self.root / split / scenario / "data_protocol.yaml", data)
+        write_yaml(self.root / split / check_name(self.root / split, scenario, "scenario") / "data_protocol.yaml",
+                   data)
 
     def write_frame(self, frame: ScenarioFrame) -> None:
         """Write every agent of ``frame``: PCD, camera PNGs (+ depth PNGs), then the YAML."""
@@ -343,7 +359,8 @@ class OPV2VWriter:
     def _write_agent(self, frame: ScenarioFrame, agent: AgentFrame) -> None:
         if agent.is_infrastructure != (agent.agent_id < 0):
             raise ValueError(f"agent {agent.agent_id}: OPV2V marks roadside units by a negative id, and only them")
-        folder = self.root / frame.split / frame.scenario / str(agent.agent_id)
+        scenario = check_name(self.root / frame.split, frame.scenario, "scenario")
+        folder = self.root / frame.split / scenario / str(agent.agent_id)
         stem = f"{frame.timestamp:06d}"
         pose = np.asarray(agent.lidar_pose, dtype=np.float64)
         if agent.points is not None:

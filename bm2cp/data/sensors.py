@@ -18,6 +18,7 @@ import dataclasses
 from dataclasses import dataclass, field
 from typing import Literal
 
+from bm2cp.config import ranged
 from bm2cp.data.types import AgentFrame
 from bm2cp.errors import ConfigError
 
@@ -112,6 +113,21 @@ class SensorSetting:
         return dataclasses.replace(agent, points=None)
 
 
+def check_setting_fits_model(setting: SensorSetting, modalities: str, *, model: str, where: str) -> None:
+    """ConfigError (naming ``where``, the flag or key the setting came from) when ``setting`` leaves an agent
+    only the sensor that a model reading ``modalities`` (``lidar``, ``camera`` or ``both``) has no branch for:
+    that agent would reach the model with no input at all."""
+    lacking = {"lidar": "camera", "camera": "lidar"}.get(modalities)
+    if lacking is None:
+        return
+    roles = [("ego", setting.ego), ("nearby", setting.nearby)]
+    roles += [(f"id:{k}", v) for k, v in sorted(setting.per_id.items())]
+    bad = [f"{role}={value}" for role, value in roles if value == lacking]
+    if bad:
+        raise ConfigError(f"{where} {','.join(bad)}: model {model!r} has no {lacking} branch (it reads "
+                          f"{modalities} only), so these agents would have no input")
+
+
 def has_any_sensor(agent: AgentFrame) -> bool:
     """True when the agent still has a LiDAR or at least one camera."""
     return agent.has_lidar or agent.has_camera
@@ -129,8 +145,8 @@ class SensorDropoutConfig:
     LiDAR, which training must then have seen.
     """
 
-    lidar_prob: float = 0.0
-    camera_prob: float = 0.0
+    lidar_prob: float = ranged(0.0, ge=0.0, le=1.0)
+    camera_prob: float = ranged(0.0, ge=0.0, le=1.0)
     include_ego: bool = True
 
     def __post_init__(self) -> None:

@@ -60,9 +60,12 @@ class FrameSubset(Dataset):
 
 def build_model(cfg: ExperimentConfig) -> torch.nn.Module:
     """The zoo model of ``cfg.model`` (unknown names and bad parameters raise ConfigError from the zoo),
-    checked to detect over the range the data keeps labels in (:func:`check_ranges_agree`)."""
+    checked to detect over the range the data keeps labels in (:func:`check_ranges_agree`). The config's
+    ``imports`` are imported first (a config built in code was not loaded by :mod:`bm2cp.engine.experiment`)."""
     from bm2cp.models.zoo import build_model as zoo_build
+    from bm2cp.plugins import import_modules
 
+    import_modules(cfg.imports, where="imports")
     model = zoo_build(cfg.model.name, cfg.model.params)
     check_ranges_agree(cfg, model)
     return model

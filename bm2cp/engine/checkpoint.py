@@ -31,6 +31,7 @@ from safetensors import safe_open
 from safetensors.torch import load_file, save_file
 
 from bm2cp.config import short_repr, short_text
+from bm2cp.data.io.files import check_regular, named_os_error, read_regular
 from bm2cp.engine.checkpoint_checks import (STATE_KEY, check_model_metadata, check_rng, check_train_state,
                                             check_weights, describe_mismatch)
 from bm2cp.errors import CheckpointError
@@ -67,8 +68,28 @@ class LoadedState:
 
 def _atomic_write_text(path: Path, text: str) -> None:
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    tmp.write_text(text)
-    os.replace(tmp, path)
+    try:
+        tmp.write_text(text)
+        os.replace(tmp, path)
+    except OSError as exc:  # a full disk: the old file stays as it was
+        tmp.unlink(missing_ok=True)
+        raise named_os_error(exc, path) from None
+
+
+def _write_safetensors(tmp: Path, name: str, tensors: dict[str, torch.Tensor], meta: dict[str, str]) -> None:
+    """Write and fsync ``tmp/name``; a failure (a full disk, a file size limit) removes the whole temporary
+    folder, so the checkpoints already on disk are all there is, and raises one CheckpointError naming the file
+    (safetensors reports the OS error inside its own error type)."""
+    path = tmp / name
+    try:
+        save_file(tensors, str(path), metadata=meta)
+        with open(path, "rb") as fh:
+            os.fsync(fh.fileno())
+    except Exception as exc:  # noqa: BLE001 - SafetensorError, OSError
+        shutil.rmtree(tmp, ignore_errors=True)
+        why = exc.strerror if isinstance(exc, OSError) and exc.strerror else short_text(str(exc))
+        raise CheckpointError(f"{path}: cannot write the checkpoint ({why}); the checkpoints written before "
+                              "are intact and --resume continues from the last of them") from None
 
 
 def _fsync_dir(path: Path) -> None:
@@ -129,11 +150,16 @@ def _unflatten_optimizer(path: Path, tensors: dict[str, torch.Tensor], meta: Any
     return {"state": state, "param_groups": meta["param_groups"]}
 
 
+def _weights_error(path: Path, problem: str) -> CheckpointError:
+    return CheckpointError(f"{path}: {problem}")
+
+
 def read_model_metadata(path: str | Path) -> dict[str, str]:
     """The metadata of a ``model.safetensors`` (format, model name, config YAML, epoch, step)."""
     p = Path(path)
-    if not p.is_file():
+    if not p.exists() and not p.is_symlink():
         raise CheckpointError(f"{p}: checkpoint weights not found")
+    check_regular(p, "safetensors", error=_weights_error)  # safetensors opens by name: no FIFO, device, ...
     try:
         with safe_open(str(p), framework="pt") as f:
             meta = f.metadata() or {}
@@ -199,7 +225,8 @@ class CheckpointManager:
         if not pointer.is_file():
             return None
         try:
-            name = json.loads(pointer.read_text(errors="replace"))["checkpoint"]
+            name = json.loads(read_regular(pointer, "json", max_bytes=1 << 16, error=_weights_error)
+                              .decode("utf-8", errors="replace"))["checkpoint"]
         except (ValueError, KeyError, TypeError) as exc:
             raise CheckpointError(f"{pointer}: unreadable best-checkpoint pointer ({short_text(str(exc))})") \
                 from None
@@ -220,16 +247,13 @@ class CheckpointManager:
         tmp.mkdir()
         meta = {"format": FORMAT, "model": model_name, "config": config_yaml,
                 "epoch": str(train.epoch), "step": str(train.step)}
-        save_file(_plain_state_dict(model), str(tmp / MODEL_FILE), metadata=meta)
         tensors, optim_meta = _flatten_optimizer(optimizer.state_dict())
         for rank, states in rng.items():
             for name, value in states.items():
                 tensors[f"rng.{rank}.{name}"] = value.detach().to("cpu", copy=True).contiguous()
         state_meta = {"format": FORMAT, "state": json.dumps({"train": asdict(train), "optimizer": optim_meta})}
-        save_file(tensors, str(tmp / STATE_FILE), metadata=state_meta)
-        for f in tmp.iterdir():
-            with open(f, "rb") as fh:
-                os.fsync(fh.fileno())
+        _write_safetensors(tmp, MODEL_FILE, _plain_state_dict(model), meta)
+        _write_safetensors(tmp, STATE_FILE, tensors, state_meta)
         if final.exists():  # a re-run of the same step after a resume: replace it
             old = self.directory / f".old-{final.name}-{os.getpid()}"
             os.replace(final, old)
@@ -276,8 +300,9 @@ def read_training_state(checkpoint: str | Path) -> LoadedState:
     depends on the model (the optimiser's groups and shapes) is checked by
     :func:`~bm2cp.engine.checkpoint_checks.check_optimizer_state`."""
     p = Path(checkpoint) / STATE_FILE
-    if not p.is_file():
+    if not p.exists() and not p.is_symlink():
         raise CheckpointError(f"{p}: training state not found")
+    check_regular(p, "safetensors", error=_weights_error)
     try:
         with safe_open(str(p), framework="pt") as f:
             meta = f.metadata() or {}

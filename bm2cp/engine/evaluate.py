@@ -12,7 +12,6 @@ otherwise: never next to a bare weights file, which may lie inside the installed
 from __future__ import annotations
 
 import json
-import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
@@ -20,13 +19,17 @@ from typing import Any, Callable
 import torch
 from torch.utils.data import DataLoader
 
+from bm2cp.config import field_range
+from bm2cp.data.cooperative import CooperativeConfig
 from bm2cp.data.io import write_json, write_yaml
+from bm2cp.data.names import check_name
+from bm2cp.data.sensors import check_setting_fits_model
 from bm2cp.engine import builders
 from bm2cp.engine.checkpoint import MODEL_FILE, load_model_weights, read_model_metadata, resolve_checkpoint
 from bm2cp.engine.checkpoint_checks import metadata_counter
 from bm2cp.engine.distributed import init_distributed, env_dist_info, resolve_device, shutdown_distributed
 from bm2cp.eval.scoring import Scores, score_frames, write_predictions
-from bm2cp.engine.experiment import ExperimentConfig, check_device_available, experiment_from_yaml
+from bm2cp.engine.experiment import ExperimentConfig, check_device_available, check_model_params, experiment_from_yaml
 from bm2cp.engine.fusion_switch import current_strategy, switch_fusion
 from bm2cp.engine.inference import gather_frames, run_inference
 from bm2cp.engine.sampling import ShardSampler
@@ -60,6 +63,7 @@ class EvalRequest:
     save_predictions: Path | None = None
     out: Path | None = None
     name: Callable[[str], str] | None = None  # split -> default result file stem
+    imports: list[str] = field(default_factory=list)  # --import: modules imported before the stored config's
 
 
 @dataclass
@@ -74,8 +78,10 @@ class EvalReport:
 
 def noise_overrides(std: float) -> list[str]:
     """``--noise-std``'s overrides: the common protocol, the same std in metres (x, y) and degrees (yaw)."""
-    if not (math.isfinite(std) and std >= 0):
-        raise ConfigError(f"--noise-std {std}: must be a finite number >= 0")
+    for name in ("noise_xy_std", "noise_yaw_std"):
+        bounds = field_range(CooperativeConfig, name)
+        if bounds is not None and not bounds.admits(std):
+            raise ConfigError(f"--noise-std {std:g}: must be in {bounds} (data.cooperative.{name})")
     return [f"data.cooperative.noise_xy_std={std!r}", f"data.cooperative.noise_yaw_std={std!r}"]
 
 
@@ -98,9 +104,15 @@ def flag_overrides(req: EvalRequest) -> list[str]:
 
 
 def evaluation_config(req: EvalRequest, metadata: dict[str, str], source: str) -> ExperimentConfig:
-    """The stored config with the request's overrides and flags (:func:`flag_overrides`) applied."""
+    """The stored config with the request's overrides and flags (:func:`flag_overrides`) applied; the
+    request's ``imports`` are imported first, then the stored config's (:mod:`bm2cp.plugins`)."""
+    from bm2cp.plugins import import_modules, merged
+
+    import_modules(req.imports, where="--import")
     cfg = experiment_from_yaml(metadata.get("config", ""), f"{source} (stored config)",
                                list(req.overrides) + flag_overrides(req))
+    cfg.imports = merged(cfg.imports, req.imports)
+    check_model_params(cfg, f"{source} (stored config)")
     local_rank = env_dist_info().local_rank
     if req.device is not None:
         check_device_available(req.device, where="--device", local_rank=local_rank)
@@ -160,6 +172,9 @@ def evaluate_checkpoint(
     info = init_distributed(device)
     try:
         model = build_model(cfg)
+        check_setting_fits_model(cfg.data.cooperative.sensor_setting, builders.model_modalities(model),
+                                 model=cfg.model.name,
+                                 where="--sensors" if req.sensors is not None else "data.cooperative.sensors")
         load_model_weights(model, weights, model_name=cfg.model.name)
         strategy = current_strategy(model)
         if req.fusion is not None:
@@ -222,7 +237,8 @@ def evaluate_checkpoint(
 
         folder = out.parent / f"{out.stem}_viz"
         for f in frames[: req.viz]:
-            path = folder / f"{f.index:05d}_{f.scenario}_{f.timestamp:06d}.png"
+            scenario = check_name(folder, f.scenario, "scenario name")  # from the dataset: never a path escape
+            path = folder / f"{f.index:05d}_{scenario}_{f.timestamp:06d}.png"
             plot_frame(path, f, dataset[f.index], pc_range=coop.pc_range)
             pictures.append(path)
 

@@ -11,12 +11,13 @@ key or a wrong type names the key and the file) and applies ``KEY=VALUE`` overri
   without any absolute path in them.
 
 The resolved config (every default filled in, paths made absolute) is written to ``<run>/config.yaml`` and into
-every checkpoint, so a run can be re-evaluated or reproduced from it alone.
+every checkpoint, so a run can be re-evaluated or reproduced from it alone. Its ``imports`` (modules of other
+packages that register methods or parts, :mod:`bm2cp.plugins`) are imported whenever a config is loaded, from a
+file or from a checkpoint.
 """
 
 from __future__ import annotations
 
-import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -24,11 +25,18 @@ from typing import Any
 
 import yaml
 
-from bm2cp.config import config_from_dict, config_to_dict, load_config, load_yaml_text, short_repr
+from bm2cp.config import config_from_dict, config_to_dict, load_config, load_yaml_text, ranged, short_repr
 from bm2cp.data.augment import AugmentConfig
 from bm2cp.data.cooperative import CooperativeConfig
 from bm2cp.data.sensors import SensorDropoutConfig
 from bm2cp.errors import ConfigError
+
+
+#: Largest side (pixels) of the model's camera input, ``data.image_size``: the camera tensors of a batch scale
+#: with its square (agents x cameras x 3 x H x W). 2048 admits a 1080 x 1920 DAIR image at full size.
+MAX_IMAGE_SIDE = 2048
+#: Most data-loader worker processes (``data.num_workers``): each one holds a copy of the dataset's state.
+MAX_WORKERS = 64
 
 
 @dataclass(kw_only=True)
@@ -57,17 +65,13 @@ class DataConfig:
     test_split: str = "test"
     cooperative: CooperativeConfig = field(default_factory=CooperativeConfig)
     augment: AugmentConfig | None = field(default_factory=AugmentConfig)
-    image_size: tuple[int, int] = (128, 256)
-    resize_size: tuple[int, int] | None = None
+    image_size: tuple[int, int] = ranged((128, 256), ge=8, le=MAX_IMAGE_SIDE)
+    resize_size: tuple[int, int] | None = ranged(None, ge=8, le=2 * MAX_IMAGE_SIDE)
     sensor_dropout: SensorDropoutConfig | None = None
-    num_workers: int = 0
-    max_frames: int | None = None
+    num_workers: int = ranged(0, ge=0, le=MAX_WORKERS)
+    max_frames: int | None = ranged(None, ge=1, le=1_000_000_000)
 
     def __post_init__(self) -> None:
-        if self.num_workers < 0:
-            raise ConfigError(f"data.num_workers: {self.num_workers} must be >= 0")
-        if min(self.image_size) <= 0:
-            raise ConfigError(f"data.image_size: {list(self.image_size)} must be positive [H, W]")
         if self.resize_size is not None and not all(r >= i for r, i in zip(self.resize_size, self.image_size)):
             raise ConfigError(f"data.resize_size: {list(self.resize_size)} must be at least data.image_size "
                               f"{list(self.image_size)} (the crop is taken from the resized image)")
@@ -92,6 +96,9 @@ class ModelSection:
     init_from: str = ""
 
 
+MAX_EPOCHS = 100_000
+
+
 @dataclass(kw_only=True)
 class OptimConfig:
     """Adam with a multi-step (Lang et al., CVPR 2019, with OpenCOOD's OPV2V settings) or warm-up + cosine schedule (``bm2cp.engine.schedule``).
@@ -107,33 +114,22 @@ class OptimConfig:
         grad_clip: max global gradient norm, ``null`` = no clipping.
     """
 
-    lr: float = 2e-3
-    weight_decay: float = 1e-4
-    betas: tuple[float, float] = (0.9, 0.999)
+    # Bounds: Adam moves every weight by about ``lr`` per step, so a rate above 1 only diverges; an L2 term above 1
+    # outweighs any loss; betas in [0, 1) is torch.optim.Adam's own rule (checked at load, before any data is
+    # opened); ``gamma`` is a decay factor.
+    lr: float = ranged(2e-3, gt=0.0, le=1.0)
+    weight_decay: float = ranged(1e-4, ge=0.0, le=1.0)
+    betas: tuple[float, float] = ranged((0.9, 0.999), ge=0.0, lt=1.0)
     schedule: str = "multistep"
-    milestones: list[int] = field(default_factory=lambda: [10, 20])
-    gamma: float = 0.1
-    warmup_epochs: float = 0.5
-    min_lr_factor: float = 0.01
-    epochs: int = 30
-    batch_size: int = 2
-    grad_clip: float | None = 10.0
+    milestones: list[int] = ranged(default_factory=lambda: [10, 20], ge=0, le=MAX_EPOCHS)
+    gamma: float = ranged(0.1, gt=0.0, le=1.0)
+    warmup_epochs: float = ranged(0.5, ge=0.0, le=MAX_EPOCHS)
+    min_lr_factor: float = ranged(0.01, gt=0.0, le=1.0)
+    epochs: int = ranged(30, ge=1, le=MAX_EPOCHS)
+    batch_size: int = ranged(2, ge=1, le=4096)
+    grad_clip: float | None = ranged(10.0, gt=0.0, le=1e6)
 
     def __post_init__(self) -> None:
-        # Bounds: Adam moves every weight by about ``lr`` per step, so a rate above 1 only diverges; an L2 term
-        # above 1 outweighs any loss; betas in [0, 1) is torch.optim.Adam's own rule (checked here, before any
-        # data is opened); ``gamma`` is a decay factor. NaN fails every comparison, hence the isfinite checks.
-        _check_range("optim.lr", self.lr, low=0.0, high=1.0, low_open=True)
-        _check_range("optim.weight_decay", self.weight_decay, low=0.0, high=1.0)
-        for i, beta in enumerate(self.betas):
-            _check_range(f"optim.betas[{i}]", beta, low=0.0, high=1.0, high_open=True)
-        _check_range("optim.gamma", self.gamma, low=0.0, high=1.0, low_open=True)
-        if any(m < 0 for m in self.milestones):
-            raise ConfigError(f"optim.milestones: {short_repr(self.milestones)} must be epochs >= 0")
-        if self.epochs < 1 or self.batch_size < 1:
-            raise ConfigError(f"optim.epochs ({self.epochs}) and batch_size ({self.batch_size}) must be >= 1")
-        if self.grad_clip is not None and not (math.isfinite(self.grad_clip) and self.grad_clip > 0):
-            raise ConfigError(f"optim.grad_clip: {self.grad_clip} must be a finite positive number or null")
         if self.schedule not in ("multistep", "cosine"):
             raise ConfigError(f"optim.schedule: {short_repr(self.schedule)} is not one of multistep, cosine")
         if not 0 <= self.warmup_epochs < self.epochs or not 0 < self.min_lr_factor <= 1:
@@ -141,22 +137,16 @@ class OptimConfig:
                               f"optim.min_lr_factor ({self.min_lr_factor}) in (0, 1]")
 
 
-def _check_range(key: str, value: float, *, low: float, high: float, low_open: bool = False,
-                 high_open: bool = False) -> None:
-    """ConfigError naming ``key`` unless ``value`` is finite and within [low, high] (open ends as asked)."""
-    ok = math.isfinite(value) and (value > low if low_open else value >= low) \
-        and (value < high if high_open else value <= high)
-    if not ok:
-        interval = f"{'(' if low_open else '['}{low:g}, {high:g}{')' if high_open else ']'}"
-        raise ConfigError(f"{key}: {value} must be a finite number in {interval}")
-
-
 @dataclass(kw_only=True)
 class EvalConfig:
     """AP settings: IoU thresholds and global (default) or per-frame score sorting (OpenCOOD's eval_utils ranks globally)."""
 
-    iou_thresholds: tuple[float, ...] = (0.3, 0.5, 0.7)
+    iou_thresholds: tuple[float, ...] = ranged((0.3, 0.5, 0.7), gt=0.0, le=1.0)
     global_sort: bool = True
+
+    def __post_init__(self) -> None:
+        if not self.iou_thresholds:
+            raise ConfigError("eval.iou_thresholds: give at least one IoU threshold")
 
 
 #: What ``run.device`` / ``--device`` accept (RunConfig's docstring); anything else is refused before torch sees it.
@@ -183,12 +173,12 @@ class RunConfig:
     """
 
     out_dir: str = ""
-    seed: int = 0
+    seed: int = ranged(0, ge=0, lt=2**31)  # the data-order and per-rank seeds multiply it into torch's 64-bit seeds
     device: str = "auto"
-    log_interval: int = 10
-    val_interval: int = 1
-    ckpt_interval: int = 0
-    keep_last: int = 2
+    log_interval: int = ranged(10, ge=1, le=2**62)
+    val_interval: int = ranged(1, ge=1, le=MAX_EPOCHS)
+    ckpt_interval: int = ranged(0, ge=0, le=2**62)
+    keep_last: int = ranged(2, ge=1, le=10_000)
     best_metric: str = "ap@0.5"
     progress: bool = True
     tensorboard: bool = True
@@ -198,19 +188,18 @@ class RunConfig:
     def __post_init__(self) -> None:
         if not _DEVICE.fullmatch(self.device):
             raise ConfigError(f"run.device: {short_repr(self.device)} is not one of auto, cpu, cuda, cuda:<index>")
-        if not 0 <= self.seed < 2**31:  # the data-order and per-rank seeds multiply it into torch's 64-bit seeds
-            raise ConfigError(f"run.seed: {self.seed} must be in [0, 2**31)")
-        if self.log_interval < 1 or self.val_interval < 1 or self.ckpt_interval < 0 or self.keep_last < 1:
-            raise ConfigError("run.log_interval, run.val_interval, run.keep_last must be >= 1 and run.ckpt_interval >= 0")
         if not self.best_metric.startswith("ap@"):
             raise ConfigError(f"run.best_metric: {short_repr(self.best_metric)} must be 'ap@<iou>', e.g. 'ap@0.5'")
 
 
 @dataclass(kw_only=True)
 class ExperimentConfig:
-    """One experiment. ``name`` labels logs and the default run folder."""
+    """One experiment. ``name`` labels logs and the default run folder. ``imports``: modules of other packages
+    that register the methods or parts the experiment names, imported when the config is loaded
+    (:mod:`bm2cp.plugins`); the resolved config keeps them, so a checkpoint names the code it needs."""
 
     name: str = "experiment"
+    imports: list[str] = field(default_factory=list)
     data: DataConfig = field(default_factory=DataConfig)
     model: ModelSection = field(default_factory=ModelSection)
     optim: OptimConfig = field(default_factory=OptimConfig)
@@ -218,6 +207,9 @@ class ExperimentConfig:
     run: RunConfig = field(default_factory=RunConfig)
 
     def __post_init__(self) -> None:
+        from bm2cp.plugins import check_module_names
+
+        check_module_names(self.imports, where="imports")
         thresholds = {f"ap@{t:g}" for t in self.eval.iou_thresholds}
         if self.run.best_metric not in thresholds:
             raise ConfigError(f"run.best_metric: {short_repr(self.run.best_metric)} is not one of "
@@ -248,7 +240,29 @@ def load_experiment(path: str | Path, overrides: list[str] | None = None) -> Exp
     cfg = load_config(ExperimentConfig, path, overrides)
     if not cfg.run.out_dir:
         cfg.run.out_dir = str(Path("runs") / Path(path).stem)
+    import_experiment_modules(cfg, str(path))
     return cfg
+
+
+def import_experiment_modules(cfg: ExperimentConfig, source: str) -> None:
+    """Import the config's ``imports`` (a ConfigError naming ``source`` and the module when one fails)."""
+    from bm2cp.plugins import import_modules
+
+    import_modules(cfg.imports, where=f"{source}: imports")
+
+
+def check_model_params(cfg: ExperimentConfig, source: str) -> None:
+    """Resolve a zoo model's ``model.params`` against its typed settings (ranges included), so that a bad value
+    is refused as a ConfigError naming the key and ``source`` before a model is built; a model the zoo does not
+    know is left to the builder."""
+    from bm2cp.models.zoo import is_registered, resolved_params
+
+    if not is_registered(cfg.model.name):
+        return
+    try:
+        resolved_params(cfg.model.name, cfg.model.params)
+    except ConfigError as exc:
+        raise ConfigError(f"{source}: model.params: {exc}") from None
 
 
 def experiment_from_yaml(text: str, source: str, overrides: list[str] | None = None) -> ExperimentConfig:
@@ -256,18 +270,23 @@ def experiment_from_yaml(text: str, source: str, overrides: list[str] | None = N
     data = load_yaml_text(text, source) or {}
     if not isinstance(data, dict):
         raise ConfigError(f"{source}: expected a mapping at the top level")
-    return config_from_dict(ExperimentConfig, data, source, overrides)
+    cfg = config_from_dict(ExperimentConfig, data, source, overrides)
+    import_experiment_modules(cfg, source)
+    return cfg
 
 
 def resolved_yaml(cfg: ExperimentConfig) -> str:
     """The config as YAML with defaults filled in and the dataset / run paths made absolute; a zoo model's
     ``params`` are its complete settings (:func:`bm2cp.models.zoo.resolved_params`), so the stored run does not
-    depend on the presets it was built from."""
+    depend on the presets it was built from. ``imports`` lists the config's and the modules outside bm2cp that
+    registered the model and the parts it names (:func:`bm2cp.plugins.providers`)."""
     from bm2cp.models.zoo import is_registered, resolved_params
+    from bm2cp.plugins import merged, providers
 
     data = config_to_dict(cfg)
     if is_registered(cfg.model.name):
         data["model"]["params"] = resolved_params(cfg.model.name, cfg.model.params)
+        data["imports"] = merged(cfg.imports, providers(cfg.model.name, data["model"]["params"]))
     data["data"]["root"] = str(cfg.data.dataset_root.resolve())
     data["run"]["out_dir"] = str(Path(cfg.run.out_dir).resolve()) if cfg.run.out_dir else ""
     return yaml.safe_dump(data, sort_keys=False)

@@ -10,6 +10,8 @@ from pathlib import Path
 
 from tqdm import tqdm
 
+from bm2cp.data.io.files import named_os_error, read_regular
+
 
 class RunLog:
     """Rank-0 text log (``train.log`` + stderr), ``metrics.jsonl`` and TensorBoard."""
@@ -29,7 +31,7 @@ class RunLog:
         if not self.enabled or not self.metrics_path.is_file():
             return
         keep, torn = [], 0
-        for line in self.metrics_path.read_text(errors="replace").splitlines():
+        for line in read_regular(self.metrics_path, "log").decode("utf-8", errors="replace").splitlines():
             try:
                 record = json.loads(line) if line.strip() else None
                 at = record["step"] if isinstance(record, dict) else None
@@ -40,8 +42,12 @@ class RunLog:
             elif at <= step:
                 keep.append(line)
         tmp = self.metrics_path.with_name(f".{self.metrics_path.name}.{os.getpid()}.tmp")
-        tmp.write_text("".join(line + "\n" for line in keep))
-        os.replace(tmp, self.metrics_path)
+        try:
+            tmp.write_text("".join(line + "\n" for line in keep))
+            os.replace(tmp, self.metrics_path)
+        except OSError as exc:  # a full disk: the old metrics.jsonl stays as it was
+            tmp.unlink(missing_ok=True)
+            raise named_os_error(exc, tmp) from None
         if torn:
             self.info(f"note: dropped {torn} unreadable line(s) of {self.metrics_path} (a write cut short)")
 
@@ -49,17 +55,23 @@ class RunLog:
         if self.enabled:
             tqdm.write(message, file=sys.stderr)
             assert self.text is not None
-            self.text.write(message + "\n")
-            self.text.flush()
+            try:
+                self.text.write(message + "\n")
+                self.text.flush()
+            except OSError as exc:
+                raise named_os_error(exc, self.text.name) from None
 
     def record(self, kind: str, step: int, epoch: int, values: dict[str, float]) -> None:
         if not self.enabled:
             return
-        with open(self.metrics_path, "a") as f:
-            # time: Unix seconds, so that a run's wall-clock training time can be read back
-            # (experiments/train_time.py), across resumed processes too.
-            f.write(json.dumps({"kind": kind, "step": step, "epoch": epoch, "time": round(time.time(), 1),
-                                **values}) + "\n")
+        try:
+            with open(self.metrics_path, "a") as f:
+                # time: Unix seconds, so that a run's wall-clock training time can be read back
+                # (experiments/train_time.py), across resumed processes too.
+                f.write(json.dumps({"kind": kind, "step": step, "epoch": epoch, "time": round(time.time(), 1),
+                                    **values}) + "\n")
+        except OSError as exc:  # a full disk leaves at most a torn last line, which a resume drops
+            raise named_os_error(exc, self.metrics_path) from None
         if self.tb is not None:
             for key, value in values.items():
                 self.tb.add_scalar(f"{kind}/{key}", value, step)

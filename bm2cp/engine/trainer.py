@@ -28,7 +28,7 @@ from torch.nn.parallel import DistributedDataParallel
 from torch.utils.data import DataLoader
 from tqdm import tqdm
 
-from bm2cp.data.io.files import atomic_write_bytes
+from bm2cp.data.io.files import atomic_write_bytes, read_regular
 from bm2cp.config import short_text
 from bm2cp.engine.builders import Components, build_components
 from bm2cp.engine.checkpoint import (MODEL_FILE, CheckpointManager, LoadedState, TrainState, load_model_weights,
@@ -140,7 +140,9 @@ def train(cfg: ExperimentConfig, *, run_dir: str | Path, resume: bool = False,
 def _changed_or_unreadable(path: Path, new_yaml: str) -> list[str]:
     """:func:`_changed_keys` against the run's old ``config.yaml``, which a resume must not fail on."""
     try:
-        return _changed_keys(path.read_text(errors="replace"), new_yaml)
+        return _changed_keys(read_regular(path, "config").decode("utf-8", errors="replace"), new_yaml)
+    except BM2CPError:  # a FIFO, a folder or an oversized file where the config should be
+        return ["(the old config.yaml is unreadable)"]
     except (yaml.YAMLError, AttributeError, TypeError):  # not a mapping of mappings, or not YAML at all
         return ["(the old config.yaml is unreadable)"]
 

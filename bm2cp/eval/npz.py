@@ -30,6 +30,7 @@ from typing import Callable, Iterable
 
 import numpy as np
 
+from bm2cp.data.io.files import MAX_BYTES, open_regular
 from bm2cp.errors import DataFormatError
 
 # numpy's savez writes one entry per array; a reader that wants a dozen arrays has no use for more.
@@ -192,10 +193,16 @@ def read_npz(path: str | Path, *, required: Iterable[str], optional: Iterable[st
     before any data is decompressed. The arrays are read-only views of the bytes read. Raises DataFormatError.
     """
     path = Path(path)
-    if not path.is_file():
-        raise DataFormatError(path, "file not found" if not path.exists() else "is not a file")
+    if not path.exists() and not path.is_symlink():
+        raise DataFormatError(path, "file not found")
+    opened = open_regular(path, "npz", max_bytes=max(MAX_BYTES["npz"], max_bytes))  # closed by _read_opened
+    return _read_opened(path, opened, required, optional, max_bytes, check)
+
+
+def _read_opened(path: Path, opened, required: Iterable[str], optional: Iterable[str], max_bytes: int,
+                 check: Callable[[dict[str, NpyHeader]], None] | None) -> dict[str, np.ndarray]:
     try:
-        with open(path, "rb") as fh:
+        with opened as fh:
             _check_directory(path, fh)
             fh.seek(0)
             with zipfile.ZipFile(fh) as zf:

@@ -14,9 +14,9 @@ import dataclasses
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
-from bm2cp.config import config_from_dict, read_yaml_mapping
+from bm2cp.config import config_from_dict, ranged, read_yaml_mapping
 from bm2cp.errors import ConfigError
-from bm2cp.models.config import CONFIG_DIR, SCALES, DetectorConfig, merge_params
+from bm2cp.models.config import CONFIG_DIR, MAX_RANGE_M, MAX_WEIGHT, MAX_WIDTH, SCALES, DetectorConfig, merge_params
 from bm2cp.models.collaboration import ConfidenceInput
 
 
@@ -32,27 +32,23 @@ class CameraSettings:
     """
 
     enabled: bool = True
-    num_bins: int = 48
-    d_min: float = 2.0
-    d_max: float = 50.0
+    num_bins: int = ranged(48, ge=2, le=512)
+    d_min: float = ranged(2.0, gt=0.0, le=MAX_RANGE_M)
+    d_max: float = ranged(50.0, gt=0.0, le=MAX_RANGE_M)
     bin_mode: Literal["LID", "UD"] = "LID"
-    widths: tuple[int, ...] = (32, 64, 96)
-    blocks_per_stage: int = 1
-    head_channels: int = 64
-    z_range: tuple[float, float] | None = None
+    widths: tuple[int, ...] = ranged((32, 64, 96), ge=1, le=MAX_WIDTH)
+    blocks_per_stage: int = ranged(1, ge=1, le=16)
+    head_channels: int = ranged(64, ge=1, le=MAX_WIDTH)
+    z_range: tuple[float, float] | None = ranged(None, ge=-MAX_RANGE_M, le=MAX_RANGE_M)
     depth_mode: Literal["none", "ego", "all"] = "all"
     share_depth_with: Literal["all", "ego"] = "all"
-    depth_loss_weight: float = 0.0
+    depth_loss_weight: float = ranged(0.0, ge=0.0, le=MAX_WEIGHT)
 
     def __post_init__(self) -> None:
-        if not 0.0 < self.d_min < self.d_max:
+        if not self.d_min < self.d_max:
             raise ConfigError(f"camera: need 0 < d_min < d_max, got {self.d_min}, {self.d_max}")
-        if self.num_bins < 2:
-            raise ConfigError(f"camera.num_bins: {self.num_bins} must be >= 2")
         if self.z_range is not None and not self.z_range[0] < self.z_range[1]:
             raise ConfigError(f"camera.z_range: need z_min < z_max, got {list(self.z_range)}")
-        if self.depth_loss_weight < 0:
-            raise ConfigError(f"camera.depth_loss_weight: {self.depth_loss_weight} must be >= 0")
 
 
 @dataclass(kw_only=True)
@@ -63,21 +59,20 @@ class ModalSettings:
     the filter weight, applied at evaluation; training multiplies by the weight (soft). ``filter_loss_weight``:
     weight of the filter's class-balanced BCE on the GT footprint (:mod:`bm2cp.models.fusion.filter_loss`, our
     addition: the paper trains the filter through the detection loss alone, which is ``0`` here); biased only.
+    ``strategy`` names a modal fusion of :data:`bm2cp.models.registry.MODAL_FUSIONS` (built in: biased, equal,
+    none).
     """
 
-    strategy: Literal["biased", "equal", "none"] = "biased"
-    num_heads: int = 4
-    token_grid: tuple[int, int] = (8, 16)
-    filter_threshold: float = 0.5
-    filter_loss_weight: float = 0.0
+    strategy: str = "biased"
+    num_heads: int = ranged(4, ge=1, le=64)
+    token_grid: tuple[int, int] = ranged((8, 16), ge=1, le=256)
+    filter_threshold: float = ranged(0.5, gt=0.0, lt=1.0)
+    filter_loss_weight: float = ranged(0.0, ge=0.0, le=MAX_WEIGHT)
 
     def __post_init__(self) -> None:
-        if self.num_heads < 1 or min(self.token_grid) < 1:
-            raise ConfigError(f"modal: num_heads {self.num_heads} and token_grid {self.token_grid} must be >= 1")
-        if not 0.0 < self.filter_threshold < 1.0:
-            raise ConfigError(f"modal.filter_threshold: {self.filter_threshold} must lie in (0, 1)")
-        if self.filter_loss_weight < 0:
-            raise ConfigError(f"modal.filter_loss_weight: {self.filter_loss_weight} must be >= 0")
+        from bm2cp.models.registry import MODAL_FUSIONS  # its factories build from this module's config
+
+        MODAL_FUSIONS.get(self.strategy, key="modal.strategy")
 
 
 @dataclass(kw_only=True)
@@ -92,24 +87,27 @@ class PreferenceSettings:
     """
 
     importance: Literal["learned", "detection_head"] = "learned"
-    importance_loss_weight: float = 1.0
+    importance_loss_weight: float = ranged(1.0, ge=0.0, le=MAX_WEIGHT)
     confidence_input: ConfidenceInput = "fused_alone"
-    hybrid_threshold: float = 0.0
-    lidar_threshold: float = 0.5
-    camera_threshold: float = 0.5
-    normal_threshold: float = 0.5
-    no_hybrid_threshold: float = 0.5
-
-    def __post_init__(self) -> None:
-        if self.importance_loss_weight < 0:
-            raise ConfigError(f"preference.importance_loss_weight: {self.importance_loss_weight} must be >= 0")
+    hybrid_threshold: float = ranged(0.0, ge=0.0, le=1.0)
+    lidar_threshold: float = ranged(0.5, ge=0.0, le=1.0)
+    camera_threshold: float = ranged(0.5, ge=0.0, le=1.0)
+    normal_threshold: float = ranged(0.5, ge=0.0, le=1.0)
+    no_hybrid_threshold: float = ranged(0.5, ge=0.0, le=1.0)
 
 
 @dataclass(kw_only=True)
 class CollabSettings:
-    """Collaborative fusion in the ego frame (attention heads: ``fusion.attention_heads``)."""
+    """Collaborative fusion in the ego frame: ``strategy`` names a fusion of
+    :data:`bm2cp.models.registry.COLLAB_FUSIONS` (Table 3c's attention, max and concat; also v2vnet, cobevt,
+    v2xvit, disconet, or another package's; attention heads: ``fusion.attention_heads``)."""
 
-    strategy: Literal["attention", "max", "concat"] = "attention"
+    strategy: str = "attention"
+
+    def __post_init__(self) -> None:
+        from bm2cp.models.registry import COLLAB_FUSIONS  # its factories build from this module's config
+
+        COLLAB_FUSIONS.get(self.strategy, key="collab.strategy")
 
 
 #: Top-level keys of the BM2CP sections; every other key belongs to :class:`DetectorConfig`.

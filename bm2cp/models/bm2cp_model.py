@@ -15,7 +15,9 @@ depth classification loss (:class:`DepthLoss`) and the camera filter's BCE (:cla
 take identity paths for what exists, so the same weights run every sensor combination without fine-tuning.
 
 ``params`` (see :mod:`bm2cp.models.bm2cp_config`): ``scale`` (lite | full) plus overrides, e.g.
-``{"modal": {"strategy": "equal"}, "camera": {"depth_mode": "ego"}, "collab": {"strategy": "max"}}``. Named
+``{"modal": {"strategy": "equal"}, "camera": {"depth_mode": "ego"}, "collab": {"strategy": "max"}}``; the
+modal and collaborative fusions are named parts of :mod:`bm2cp.models.registry` (``collab.strategy: v2vnet``
+runs BM2CP with V2VNet's fusion; another package's registered fusion plugs in the same way). Named
 shortcuts for the ablations are registered too: ``bm2cp_modal_equal``, ``bm2cp_modal_none``,
 ``bm2cp_depth_none``, ``bm2cp_depth_ego``, ``bm2cp_collab_max``, ``bm2cp_collab_concat``, ``bm2cp_lidar_only``.
 """
@@ -35,35 +37,20 @@ from bm2cp.models.depth.cooperative import DepthSources, NearbyDepth, OwnDepth, 
 from bm2cp.models.comm.importance import ImportanceHead, ImportanceLoss
 from bm2cp.models.comm.preference import PreferenceCommunication
 from bm2cp.models.detector import CollaborativeDetector
-from bm2cp.models.fusion.attention import AttentionFusion
-from bm2cp.models.fusion.collab import ConcatFusion, MaxFusion
 from bm2cp.models.fusion.filter_loss import CameraFilterLoss
 from bm2cp.models.multiscale import collab_fusion, feature_collaboration
-from bm2cp.models.fusion.modal_fusion import (
-    BiasedModalFusion, CategorisedModalFusion, EqualModalFusion, SumModalFusion,
-)
-from bm2cp.models.parts import AuxiliaryLoss, CollabFusion
+from bm2cp.models.parts import AuxiliaryLoss
+from bm2cp.models.registry import COLLAB_FUSIONS, MODAL_FUSIONS, collab_fusion_part  # noqa: F401 - re-exported
 from bm2cp.models.zoo import anchor_head, bev_backbone, pillar_encoder, register
 
 
-# Table 3's rows, by the config names of their classes: the only place a name becomes a part.
-COLLAB_FUSIONS: dict[str, Callable[[BM2CPConfig, int], CollabFusion]] = {
-    "attention": lambda cfg, c: AttentionFusion(channels=c, heads=cfg.detector.fusion.attention_heads,
-                                                temperature=cfg.detector.fusion.attention_temperature),
-    "max": lambda cfg, c: MaxFusion(channels=c),
-    "concat": lambda cfg, c: ConcatFusion(channels=c, bn_momentum=cfg.detector.bn_momentum),
-}
+# Table 3b's rows, by the config names of their classes: the only place a name becomes a depth source. The
+# modal fusions (Table 3a) and the collaborative fusions (Table 3c) are the named parts of
+# bm2cp.models.registry, so that another package's fusion plugs in by name.
 DEPTH_SOURCES: dict[str, Callable[[BM2CPConfig], DepthSources]] = {
     "none": lambda cfg: PredictedDepth(),
     "ego": lambda cfg: OwnDepth(),
     "all": lambda cfg: NearbyDepth(ego_only=cfg.bm2cp.camera.share_depth_with == "ego"),
-}
-MODAL_FUSIONS: dict[str, Callable[[BM2CPConfig, int], CategorisedModalFusion]] = {
-    "biased": lambda cfg, c: BiasedModalFusion(channels=c, num_heads=cfg.bm2cp.modal.num_heads,
-                                               token_grid=tuple(cfg.bm2cp.modal.token_grid),
-                                               filter_threshold=cfg.bm2cp.modal.filter_threshold),
-    "equal": lambda cfg, c: EqualModalFusion(channels=c),
-    "none": lambda cfg, c: SumModalFusion(channels=c),
 }
 
 
@@ -83,11 +70,12 @@ def build_bm2cp_from_config(cfg: BM2CPConfig) -> CollaborativeDetector:
                 z_range=None if cam_cfg.z_range is None else tuple(cam_cfg.z_range),
                 depth_sources=DEPTH_SOURCES[cam_cfg.depth_mode](cfg),
             )
-        modal = MODAL_FUSIONS[ours.modal.strategy](cfg, channels)
+        modal = MODAL_FUSIONS.get(ours.modal.strategy, key="modal.strategy").build(cfg, channels=channels)
         backbone = bev_backbone(shared, in_channels=channels)
         head_channels = backbone.out_channels
         # one fusion after the backbone, or one per stage with fusion.multiscale (bm2cp.models.multiscale)
-        fusion = collab_fusion(shared, lambda c: COLLAB_FUSIONS[ours.collab.strategy](cfg, c), channels=head_channels)
+        collab = collab_fusion_part(ours.collab.strategy, shared, key="collab.strategy", communication="preference")
+        fusion = collab_fusion(shared, lambda c: collab.build(shared, channels=c), channels=head_channels)
     except ValueError as exc:
         raise ConfigError(f"bm2cp: {exc}") from None
     p = ours.preference

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
-from bm2cp.config import config_from_dict, merge_mappings, read_yaml_mapping
+from bm2cp.config import config_from_dict, merge_mappings, ranged, read_yaml_mapping
 from bm2cp.errors import ConfigError
 from bm2cp.models.backbones.resnet_bev import Upsample
 from bm2cp.models.collaboration import ConfidenceInput
@@ -22,12 +22,31 @@ from bm2cp.models.parts import BEVGridSpec
 
 CONFIG_DIR = Path(__file__).resolve().parent.parent / "configs" / "models"
 SCALES = ("lite", "full")
+#: Bounds shared by the sections below (:func:`bm2cp.config.ranged`). Sizes are bounded generously (tens of
+#: times the ``full`` presets) but finitely, since each scales the memory a model takes.
+MAX_RANGE_M = 1000.0  # |coordinate| of a grid or anchor setting, metres
+MAX_WIDTH = 4096  # channels of any layer
+MAX_WEIGHT = 1e4  # a loss term's weight
+#: Most cells of the BEV grid (nx * ny): 2**23, over 40 times the full OPV2V grid (704 x 192).
+MAX_GRID_CELLS = 1 << 23
+#: Most point slots of the pillar tensors (max_pillars x max_points): 2**25, over 10 times the full preset's.
+MAX_PILLAR_POINTS = 1 << 25
 
 
 @dataclass(kw_only=True)
 class GridConfig:
-    pc_range: list[float] = field(default_factory=lambda: [-51.2, -25.6, -3.0, 51.2, 25.6, 1.0])
-    voxel_size: list[float] = field(default_factory=lambda: [0.8, 0.8, 4.0])
+    pc_range: list[float] = ranged(default_factory=lambda: [-51.2, -25.6, -3.0, 51.2, 25.6, 1.0],
+                                   ge=-MAX_RANGE_M, le=MAX_RANGE_M)
+    voxel_size: list[float] = ranged(default_factory=lambda: [0.8, 0.8, 4.0], ge=0.05, le=100.0)
+
+    def __post_init__(self) -> None:
+        if len(self.pc_range) == 6 and len(self.voxel_size) == 3:
+            cells = 1.0
+            for axis in range(2):
+                cells *= max(1.0, (self.pc_range[axis + 3] - self.pc_range[axis]) / self.voxel_size[axis])
+            if cells > MAX_GRID_CELLS:
+                raise ConfigError(f"grid: pc_range {self.pc_range} at voxel_size {self.voxel_size} makes "
+                                  f"{cells:.3g} BEV cells, more than {MAX_GRID_CELLS}")
 
     def spec(self) -> BEVGridSpec:
         try:
@@ -38,46 +57,63 @@ class GridConfig:
 
 @dataclass(kw_only=True)
 class PillarConfig:
-    channels: int = 64
-    max_points: int = 32
-    max_pillars_train: int = 32000
-    max_pillars_test: int = 70000
+    channels: int = ranged(64, ge=1, le=MAX_WIDTH)
+    max_points: int = ranged(32, ge=1, le=1024)
+    max_pillars_train: int = ranged(32000, ge=1, le=1_000_000)
+    max_pillars_test: int = ranged(70000, ge=1, le=1_000_000)
     sample_train: Literal["first", "random"] = "first"
+
+    def __post_init__(self) -> None:
+        slots = max(self.max_pillars_train, self.max_pillars_test) * self.max_points
+        if slots > MAX_PILLAR_POINTS:
+            raise ConfigError(f"pillars: max_pillars_train / max_pillars_test x max_points = {slots} point slots, "
+                              f"more than {MAX_PILLAR_POINTS}")
 
 
 @dataclass(kw_only=True)
 class BackboneConfig:
     """``upsample``: ``centred`` transposed convs (default) or OpenCOOD's ``corner`` ones (see ResNetBEVBackbone)."""
 
-    layers: list[int] = field(default_factory=lambda: [3, 4, 5])
-    strides: list[int] = field(default_factory=lambda: [2, 2, 2])
-    filters: list[int] = field(default_factory=lambda: [64, 128, 256])
-    upsample_strides: list[int] = field(default_factory=lambda: [1, 2, 4])
-    upsample_filters: list[int] = field(default_factory=lambda: [128, 128, 128])
-    shrink_channels: int | None = 256
-    shrink_kernel: int = 3
+    layers: list[int] = ranged(default_factory=lambda: [3, 4, 5], ge=1, le=64)
+    strides: list[int] = ranged(default_factory=lambda: [2, 2, 2], ge=1, le=8)
+    filters: list[int] = ranged(default_factory=lambda: [64, 128, 256], ge=1, le=MAX_WIDTH)
+    upsample_strides: list[int] = ranged(default_factory=lambda: [1, 2, 4], ge=1, le=64)
+    upsample_filters: list[int] = ranged(default_factory=lambda: [128, 128, 128], ge=1, le=MAX_WIDTH)
+    shrink_channels: int | None = ranged(256, ge=1, le=MAX_WIDTH)
+    shrink_kernel: int = ranged(3, ge=1, le=15)
     upsample: Upsample = "centred"
 
 
 @dataclass(kw_only=True)
 class HeadConfig:
-    anchor_size: list[float] = field(default_factory=lambda: [3.9, 1.6, 1.56])
-    anchor_z: float = -1.0
-    anchor_yaws_deg: list[float] = field(default_factory=lambda: [0.0, 90.0])
-    pos_iou: float = 0.6
-    neg_iou: float = 0.45
+    """IoUs, probabilities and the score threshold lie in [0, 1]; ``neg_iou`` may not exceed ``pos_iou`` (an
+    anchor cannot be both a positive and a negative)."""
+
+    anchor_size: list[float] = ranged(default_factory=lambda: [3.9, 1.6, 1.56], gt=0.0, le=100.0)
+    anchor_z: float = ranged(-1.0, ge=-100.0, le=100.0)
+    anchor_yaws_deg: list[float] = ranged(default_factory=lambda: [0.0, 90.0], ge=-360.0, le=360.0)
+    pos_iou: float = ranged(0.6, gt=0.0, le=1.0)
+    neg_iou: float = ranged(0.45, ge=0.0, le=1.0)
     use_direction: bool = True
-    dir_offset: float = math.pi / 4
-    focal_alpha: float = 0.25
-    focal_gamma: float = 2.0
-    smooth_l1_beta: float = 1.0 / 9.0
-    cls_weight: float = 1.0
-    reg_weight: float = 2.0
-    dir_weight: float = 0.2
-    score_threshold: float = 0.2
-    nms_iou: float = 0.15
-    max_detections: int = 100
-    pre_nms_max: int = 1000
+    dir_offset: float = ranged(math.pi / 4, ge=-2 * math.pi, le=2 * math.pi)
+    focal_alpha: float = ranged(0.25, ge=0.0, le=1.0)
+    focal_gamma: float = ranged(2.0, ge=0.0, le=10.0)
+    smooth_l1_beta: float = ranged(1.0 / 9.0, ge=0.0, le=10.0)
+    cls_weight: float = ranged(1.0, ge=0.0, le=MAX_WEIGHT)
+    reg_weight: float = ranged(2.0, ge=0.0, le=MAX_WEIGHT)
+    dir_weight: float = ranged(0.2, ge=0.0, le=MAX_WEIGHT)
+    score_threshold: float = ranged(0.2, ge=0.0, lt=1.0)
+    nms_iou: float = ranged(0.15, ge=0.0, le=1.0)
+    max_detections: int = ranged(100, ge=1, le=10_000)
+    pre_nms_max: int = ranged(1000, ge=1, le=1_000_000)
+
+    def __post_init__(self) -> None:
+        if self.neg_iou > self.pos_iou:
+            raise ConfigError(f"head.pos_iou {self.pos_iou} is below head.neg_iou {self.neg_iou}: need "
+                              "neg_iou <= pos_iou")
+        if not self.anchor_yaws_deg or len(self.anchor_size) != 3:
+            raise ConfigError(f"head: anchor_size {self.anchor_size} needs 3 values (l, w, h) and "
+                              f"anchor_yaws_deg {self.anchor_yaws_deg} at least one")
 
 
 @dataclass(kw_only=True)
@@ -90,9 +126,9 @@ class CommConfig:
     weights. See :class:`~bm2cp.models.collaboration.FeatureFusion`.
     """
 
-    threshold: float = 0.01
-    smooth_kernel: int = 5
-    smooth_sigma: float = 1.0
+    threshold: float = ranged(0.01, ge=0.0, le=1.0)
+    smooth_kernel: int = ranged(5, ge=1, le=31)
+    smooth_sigma: float = ranged(1.0, gt=0.0, le=100.0)
     random_topk_train: bool = True
     confidence_input: ConfidenceInput = "fused_alone"
 
@@ -106,12 +142,12 @@ class V2VNetConfig:
     benchmarks/bench_detector.py, 2 runs each): 7.8 - 12.0 s at K = 2, 3.6 - 3.7 s at K = 1 (1.6 - 1.8 x attention's
     step of the same run); one round still carries every agent's message to the ego (the graph is complete), through the ConvGRU."""
 
-    rounds: int = 2
-    kernel: int = 3
+    rounds: int = ranged(2, ge=1, le=16)
+    kernel: int = ranged(3, ge=1, le=15)
 
     def __post_init__(self) -> None:
-        if self.rounds < 1 or self.kernel < 1 or self.kernel % 2 == 0:
-            raise ConfigError(f"fusion.v2vnet: rounds {self.rounds} must be >= 1 and kernel {self.kernel} odd")
+        if self.kernel % 2 == 0:
+            raise ConfigError(f"fusion.v2vnet.kernel: {self.kernel} must be odd")
 
 
 @dataclass(kw_only=True)
@@ -124,18 +160,12 @@ class CoBEVTConfig:
     benchmarks/bench_detector.py, 2 runs each): 9.7 - 10.0 s at depth 3, 3.8 - 4.0 s at depth 1 (1.7 - 2.0 x
     attention's step of the same run); the one block keeps local window and global grid attention, so the whole map is still mixed."""
 
-    depth: int = 3
-    window: int = 4
-    dim_head: int = 32
-    ffn_ratio: float = 1.0
-    dropout: float = 0.1
-    max_agents: int = 5
-
-    def __post_init__(self) -> None:
-        if min(self.depth, self.window, self.dim_head, self.max_agents) < 1 or self.ffn_ratio <= 0:
-            raise ConfigError(f"fusion.cobevt: sizes must be positive: {self}")
-        if not 0.0 <= self.dropout < 1.0:
-            raise ConfigError(f"fusion.cobevt.dropout: {self.dropout} must be in [0, 1)")
+    depth: int = ranged(3, ge=1, le=32)
+    window: int = ranged(4, ge=1, le=64)
+    dim_head: int = ranged(32, ge=1, le=MAX_WIDTH)
+    ffn_ratio: float = ranged(1.0, gt=0.0, le=16.0)
+    dropout: float = ranged(0.1, ge=0.0, lt=1.0)
+    max_agents: int = ranged(5, ge=1, le=64)
 
 
 @dataclass(kw_only=True)
@@ -143,10 +173,10 @@ class DiscoNetConfig:
     """DiscoNet's edge network (:mod:`bm2cp.models.fusion.disconet`): the widths of the 1x1 conv + BN + ReLU
     layers between the ``2C`` input and the one-channel edge weight (the field: 128, 32, 8)."""
 
-    hidden: list[int] = field(default_factory=lambda: [128, 32, 8])
+    hidden: list[int] = ranged(default_factory=lambda: [128, 32, 8], ge=1, le=MAX_WIDTH)
 
     def __post_init__(self) -> None:
-        if not self.hidden or min(self.hidden) < 1:
+        if not self.hidden:
             raise ConfigError(f"fusion.disconet.hidden: {self.hidden} must be a non-empty list of positive widths")
 
 
@@ -155,7 +185,8 @@ class DistillConfig:
     """DiscoNet's knowledge distillation (:mod:`bm2cp.models.distill`; read by ``disconet`` only).
 
     ``teacher``: the early-fusion teacher's run folder, checkpoint folder or ``model.safetensors`` (relative to
-    the working directory); needed for training only. ``weight``: lambda on the per-cell KL divergence
+    the working directory), or packaged weights ``pretrained:<name>`` (:mod:`bm2cp.pretrained`; the lite
+    experiments' default is ``pretrained:lite-early``); needed for training only. ``weight``: lambda on the per-cell KL divergence
     ``sum_c p_T log(p_T / p_S)``, averaged over cells; 0 trains the student without a teacher.
 
     The default is the field's lambda = 1e4 (the BM2CP release, github.com/byzhaoAI/BM2CP,
@@ -166,11 +197,7 @@ class DistillConfig:
     """
 
     teacher: str = ""
-    weight: float = 1e4 / 256
-
-    def __post_init__(self) -> None:
-        if not (self.weight >= 0 and math.isfinite(self.weight)):
-            raise ConfigError(f"distill.weight: {self.weight} must be a finite number >= 0")
+    weight: float = ranged(1e4 / 256, ge=0.0, le=1e6)
 
 
 @dataclass(kw_only=True)
@@ -180,21 +207,17 @@ class When2comConfig:
     key / query MLPs of ``mlp_hidden`` widths to ``key_size`` / ``query_size``, test-time link pruning of
     weights <= ``prune_threshold`` (the original's 0.2)."""
 
-    query_size: int = 32
-    key_size: int = 256
-    mlp_hidden: list[int] = field(default_factory=lambda: [256, 128])
-    encoder_channels: list[int] = field(default_factory=lambda: [512, 256, 256, 256, 256])
-    encoder_strides: list[int] = field(default_factory=lambda: [1, 1, 2, 1, 2])
-    prune_threshold: float = 0.2
+    query_size: int = ranged(32, ge=1, le=MAX_WIDTH)
+    key_size: int = ranged(256, ge=1, le=MAX_WIDTH)
+    mlp_hidden: list[int] = ranged(default_factory=lambda: [256, 128], ge=1, le=MAX_WIDTH)
+    encoder_channels: list[int] = ranged(default_factory=lambda: [512, 256, 256, 256, 256], ge=1, le=MAX_WIDTH)
+    encoder_strides: list[int] = ranged(default_factory=lambda: [1, 1, 2, 1, 2], ge=1, le=8)
+    prune_threshold: float = ranged(0.2, ge=0.0, lt=1.0)
 
     def __post_init__(self) -> None:
         if len(self.encoder_channels) != len(self.encoder_strides):
             raise ConfigError(f"fusion.when2com: encoder_channels {self.encoder_channels} and encoder_strides "
                               f"{self.encoder_strides} need equal lengths")
-        if min([self.query_size, self.key_size, *self.mlp_hidden, *self.encoder_channels, *self.encoder_strides]) < 1:
-            raise ConfigError(f"fusion.when2com: sizes and strides must be positive: {self}")
-        if not 0.0 <= self.prune_threshold < 1.0:
-            raise ConfigError(f"fusion.when2com.prune_threshold: {self.prune_threshold} must be in [0, 1)")
 
 
 @dataclass(kw_only=True)
@@ -210,25 +233,20 @@ class V2XViTConfig:
     benchmarks/bench_detector.py, 2 runs each): 14.9 - 22.9 s at the field's 3 layers x [4, 8, 16] x 96 channels,
     4.7 - 4.8 s here (2.1 - 2.5 x attention's step of the same run)."""
 
-    depth: int = 3
-    heads: int = 8
-    dim_head: int = 32
-    windows: list[int] = field(default_factory=lambda: [4, 8, 16])
-    window_heads: list[int] = field(default_factory=lambda: [16, 8, 4])
-    window_dim_heads: list[int] = field(default_factory=lambda: [16, 32, 64])
-    ffn_ratio: float = 1.0
-    dropout: float = 0.3
-    dpe_ratio: float = 2.0
+    depth: int = ranged(3, ge=1, le=32)
+    heads: int = ranged(8, ge=1, le=64)
+    dim_head: int = ranged(32, ge=1, le=MAX_WIDTH)
+    windows: list[int] = ranged(default_factory=lambda: [4, 8, 16], ge=1, le=256)
+    window_heads: list[int] = ranged(default_factory=lambda: [16, 8, 4], ge=1, le=64)
+    window_dim_heads: list[int] = ranged(default_factory=lambda: [16, 32, 64], ge=1, le=MAX_WIDTH)
+    ffn_ratio: float = ranged(1.0, gt=0.0, le=16.0)
+    dropout: float = ranged(0.3, ge=0.0, lt=1.0)
+    dpe_ratio: float = ranged(2.0, ge=0.0, le=1000.0)
 
     def __post_init__(self) -> None:
         if not len(self.windows) == len(self.window_heads) == len(self.window_dim_heads) >= 1:
             raise ConfigError(f"fusion.v2xvit: windows, window_heads and window_dim_heads need equal, non-zero "
                               f"lengths: {self.windows}, {self.window_heads}, {self.window_dim_heads}")
-        sizes = [self.depth, self.heads, self.dim_head, *self.windows, *self.window_heads, *self.window_dim_heads]
-        if min(sizes) < 1 or self.ffn_ratio <= 0 or self.dpe_ratio < 0:
-            raise ConfigError(f"fusion.v2xvit: sizes must be positive: {self}")
-        if not 0.0 <= self.dropout < 1.0:
-            raise ConfigError(f"fusion.v2xvit.dropout: {self.dropout} must be in [0, 1)")
 
 
 FCooperStage = Literal["pillars", "backbone"]
@@ -257,8 +275,8 @@ class FusionConfig:
     computed from its *unmasked* map, and the ego fuses those; they are messages and counted as such (the
     releases count none of it). Needs ``multiscale``."""
 
-    attention_heads: int = 4
-    attention_temperature: float = 1.0
+    attention_heads: int = ranged(4, ge=1, le=64)
+    attention_temperature: float = ranged(1.0, gt=0.0, le=100.0)
     fcooper_stage: FCooperStage = "pillars"
     multiscale: bool = False
     multiscale_shortcut: bool = False
@@ -279,7 +297,7 @@ class DetectorConfig:
     """``bn_momentum``: BatchNorm momentum of every part (0.01 full, 0.1 lite: see ResNetBEVBackbone)."""
 
     scale: Literal["lite", "full"] = "lite"
-    bn_momentum: float = 0.01
+    bn_momentum: float = ranged(0.01, ge=0.0, le=1.0)
     grid: GridConfig = field(default_factory=GridConfig)
     pillars: PillarConfig = field(default_factory=PillarConfig)
     backbone: BackboneConfig = field(default_factory=BackboneConfig)

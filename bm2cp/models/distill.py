@@ -16,7 +16,9 @@ over elements is this divided by C (see :class:`~bm2cp.models.config.DistillConf
 fused feature is distilled (the original also distils decoder layers, which our head has none of).
 
 Frozen teacher. It is loaded on first use (training only: a student checkpoint evaluates without the teacher
-file) from its checkpoint, rebuilt from the config stored in it, and held outside the module tree: it is in
+file) from its checkpoint (a run folder, a checkpoint, or packaged weights named ``pretrained:<name>``: the lite
+experiments' default is ``pretrained:lite-early``, :mod:`bm2cp.pretrained`), rebuilt from the config stored in
+it (its ``imports:`` imported first), and held outside the module tree: it is in
 neither ``parameters()`` (so never in the optimiser) nor ``state_dict()`` (the student's checkpoint holds the
 student only), and ``student.train()`` does not reach it; it stays in eval mode (BatchNorm running statistics,
 test-time pillar limits) with ``requires_grad`` off and runs under ``no_grad``. It follows the student's
@@ -24,6 +26,8 @@ device at each call. Loading it draws nothing from the global RNG, so a resumed 
 """
 
 from __future__ import annotations
+
+from pathlib import Path
 
 import torch
 import torch.nn.functional as F
@@ -54,21 +58,31 @@ def cell_kl(student: torch.Tensor, teacher: torch.Tensor) -> torch.Tensor:
 
 
 def load_teacher(path: str, *, grid: BEVGridSpec, channels: int) -> torch.nn.Module:
-    """The frozen early-fusion detector of a run folder / checkpoint ``path``, checked to produce (C, ny, nx)
-    maps on the student's head ``grid``; every problem is a one-line :class:`ConfigError` naming the key."""
+    """The frozen early-fusion detector of ``path`` (a run folder, a checkpoint or ``pretrained:<name>``),
+    checked to produce (C, ny, nx) maps on the student's head ``grid``; every problem is a one-line
+    :class:`ConfigError` naming the key."""
     from bm2cp.engine.checkpoint import load_model_weights, read_model_metadata, resolve_checkpoint
     from bm2cp.models.zoo import build_model  # the zoo builds the student too: imported here, not at the top
+    from bm2cp.plugins import import_modules
+    from bm2cp.pretrained import is_reference, resolve_reference
 
     if not path:
         raise ConfigError(f"{TEACHER_KEY}: DiscoNet's student trains against an early-fusion teacher; train it "
                           f"first (bm2cp train lite-early --out runs/early) and set {TEACHER_KEY}=runs/early")
     try:
-        weights, _ = resolve_checkpoint(path)
+        if not is_reference(path) and not Path(path).exists():
+            raise ConfigError(f"{TEACHER_KEY}: {path}: no such run folder or checkpoint; DiscoNet's student trains "
+                              "against an early-fusion teacher: train it first with the student's data and "
+                              f"model.params (e.g. bm2cp train full-early-opv2v --out {path}), or point {TEACHER_KEY} "
+                              "at its run folder (at the lite scale: pretrained:lite-early, the packaged weights)")
+        weights, _ = resolve_checkpoint(resolve_reference(path))
         meta = read_model_metadata(weights)
         stored = yaml.safe_load(meta.get("config", "")) or {}
         section = stored.get("model", {}) if isinstance(stored, dict) else {}
         if not isinstance(section, dict) or "name" not in section:
             raise ConfigError(f"{weights}: holds no training config to rebuild the teacher from")
+        imports = stored.get("imports") or []
+        import_modules(imports if isinstance(imports, list) else [imports], where=f"{weights} (stored config): imports")
         with torch.random.fork_rng(devices=[]):  # its random init is overwritten: keep the student's RNG stream
             teacher = build_model(section["name"], section.get("params") or {})
         if not isinstance(getattr(teacher, "collaboration", None), EarlyFusion):

@@ -4,7 +4,10 @@
 Builders of this module are the LiDAR baselines on PointPillars (``params``: ``scale`` = ``lite`` | ``full``
 plus overrides of :class:`~bm2cp.models.config.DetectorConfig`). Builders in other modules of
 ``bm2cp.models`` named ``bm2cp_*`` (BM2CP and its variants) register themselves the same way and are
-imported on the first lookup.
+imported on the first lookup. Builders of other packages register themselves the same way, in a module an
+experiment imports or a ``bm2cp.methods`` entry point names (:mod:`bm2cp.plugins`); the intermediate-fusion
+methods are compositions of the named parts of :mod:`bm2cp.models.registry` (:func:`feature_fusion`), which a
+builder of another package can compose too.
 
 Methods here: ``no_fusion``, ``late``, ``early``, ``fcooper`` (alias ``max``), ``concat``, ``attention``,
 ``where2comm``, ``v2vnet``, ``cobevt``, ``disconet``, ``when2com``, ``v2xvit``.
@@ -23,30 +26,21 @@ from bm2cp.config import config_to_dict
 from bm2cp.errors import ConfigError
 from bm2cp.models.backbones.identity import IdentityBackbone
 from bm2cp.models.backbones.resnet_bev import ResNetBEVBackbone
-from bm2cp.models.comm.dense import DenseCommunication
-from bm2cp.models.comm.occupied import OccupiedCommunication
-from bm2cp.models.comm.when2com import When2comCommunication
-from bm2cp.models.comm.where2comm import Where2commCommunication
 from bm2cp.models.config import DetectorConfig, detector_config
 from bm2cp.models.collaboration import Collaboration, EarlyFusion, FeatureFusion, LateFusion, NoCollaboration
 from bm2cp.models.detector import CollaborativeDetector
-from bm2cp.models.fusion.attention import AttentionFusion
-from bm2cp.models.fusion.cobevt import CoBEVTFusion
 from bm2cp.models.distill import DistillationLoss
-from bm2cp.models.fusion.collab import ConcatFusion, MaxFusion
-from bm2cp.models.fusion.disconet import DiscoFusion
-from bm2cp.models.fusion.v2vnet import V2VNetFusion
-from bm2cp.models.fusion.v2xvit import V2XViTFusion
-from bm2cp.models.fusion.when2com import When2comFusion
 from bm2cp.models.heads.anchor_head import AnchorHead
 from bm2cp.models.lidar.pillars import PillarEncoder
 from bm2cp.models.multiscale import MultiScaleFeatureFusion, collab_fusion, feature_collaboration
-from bm2cp.models.parts import BEVGridSpec, CollabFusion, Communication
+from bm2cp.models.parts import BEVGridSpec
+from bm2cp.models.registry import COMMUNICATIONS, collab_fusion_part
 
 Builder = Callable[[dict[str, Any]], nn.Module]
 Resolver = Callable[[dict[str, Any]], dict[str, Any]]
 _BUILDERS: dict[str, Builder] = {}
 _RESOLVERS: dict[str, Resolver] = {}
+_PROVIDERS: dict[str, str] = {}  # name -> the module that registered its builder
 
 
 def detector_params(params: dict[str, Any]) -> dict[str, Any]:
@@ -55,14 +49,18 @@ def detector_params(params: dict[str, Any]) -> dict[str, Any]:
 
 
 def register(name: str, *, resolve: Resolver = detector_params) -> Callable[[Builder], Builder]:
-    """Decorator adding a builder under ``name`` (a second builder of the same name is an error); ``resolve``
-    maps its ``params`` to the complete settings it builds from (:func:`resolved_params`)."""
+    """Decorator adding a builder under ``name`` (a second builder of the same name is an error, the same
+    function of a module imported anew is not); ``resolve`` maps its ``params`` to the complete settings it
+    builds from (:func:`resolved_params`)."""
 
     def deco(fn: Builder) -> Builder:
-        if name in _BUILDERS and _BUILDERS[name] is not fn:
+        old = _BUILDERS.get(name)
+        same = old is fn or (old is not None and (old.__module__, old.__qualname__) == (fn.__module__, fn.__qualname__))
+        if old is not None and not same:
             raise ValueError(f"model {name!r} is registered twice")
         _BUILDERS[name] = fn
         _RESOLVERS[name] = resolve
+        _PROVIDERS[name] = str(getattr(fn, "__module__", "?"))
         return fn
 
     return deco
@@ -77,14 +75,28 @@ def resolved_params(name: str, params: dict[str, Any] | None = None) -> dict[str
 
 
 def is_registered(name: str) -> bool:
+    """Whether a builder is registered under ``name``: bm2cp's own, or one of another package that was
+    imported (``imports:``, ``--import``) or that a ``bm2cp.methods`` entry point names (:mod:`bm2cp.plugins`,
+    loaded here when ``name`` is not found otherwise)."""
     if name not in _BUILDERS:
         _import_builder_modules()
+    if name not in _BUILDERS:
+        from bm2cp.plugins import load_entry_points
+
+        load_entry_points()
     return name in _BUILDERS
+
+
+def provider(name: str) -> str | None:
+    """The module that registered the builder ``name`` (None when none did; nothing is imported)."""
+    return _PROVIDERS.get(name)
 
 
 def _require(name: str) -> None:
     if not is_registered(name):
-        raise ConfigError(f"model.name: unknown model {name!r}; known: {sorted(_BUILDERS)}")
+        raise ConfigError(f"model.name: unknown model {name!r}; known: {sorted(_BUILDERS)} (a method of another "
+                          "package is registered by importing its module: imports: in the experiment, --import, "
+                          "or a bm2cp.methods entry point)")
 
 
 def _import_builder_modules() -> None:
@@ -96,8 +108,11 @@ def _import_builder_modules() -> None:
 
 
 def available_models() -> list[str]:
-    """Names of every registered method."""
+    """Names of every registered method, those of the ``bm2cp.methods`` entry points included."""
+    from bm2cp.plugins import load_entry_points
+
     _import_builder_modules()
+    load_entry_points()
     return sorted(_BUILDERS)
 
 
@@ -142,47 +157,30 @@ def anchor_head(cfg: DetectorConfig, *, in_channels: int, grid: BEVGridSpec) -> 
     )
 
 
-def _dense(cfg: DetectorConfig) -> DenseCommunication:
-    return DenseCommunication()
-
-
-def _attention(cfg: DetectorConfig, channels: int) -> AttentionFusion:
-    return AttentionFusion(channels=channels, heads=cfg.fusion.attention_heads,
-                           temperature=cfg.fusion.attention_temperature)
-
-
-def where2comm_communication(cfg: DetectorConfig) -> Where2commCommunication:
-    c = cfg.comm
-    return Where2commCommunication(
-        threshold=c.threshold, smooth_kernel=c.smooth_kernel, smooth_sigma=c.smooth_sigma,
-        random_topk_train=c.random_topk_train,
-    )
-
-
 Collaborate = Callable[[DetectorConfig, int], Collaboration]
 
 
 def feature_fusion(
-    communication: Callable[[DetectorConfig], Communication],
-    fusion: Callable[[DetectorConfig, int], CollabFusion],
+    communication: str | Callable[[DetectorConfig], str],
+    fusion: str,
     *,
     confidence_from_config: bool = False,
-    multiscale: bool = False,
 ) -> Collaborate:
-    """Intermediate fusion with these parts (``confidence_from_config``: the communication's confidence maps
-    are scored as ``comm.confidence_input`` says; else on the raw maps). ``multiscale``: the fusion is per cell
-    and has a multi-scale form, one ``fusion(cfg, C_l)`` per backbone stage, built when ``fusion.multiscale``
-    is set (:mod:`bm2cp.models.multiscale`)."""
+    """Intermediate fusion of registered parts (:mod:`bm2cp.models.registry`): the collaborators send with the
+    communication ``communication`` (its name, or a function of the config giving it), the ego fuses with the
+    collaborative fusion ``fusion``; with ``fusion.multiscale`` one fusion per backbone stage, for a fusion
+    registered with a multi-scale form (:mod:`bm2cp.models.multiscale`). ``confidence_from_config``: the
+    communication's confidence maps are scored as ``comm.confidence_input`` says; else on the raw maps."""
     def build(cfg: DetectorConfig, channels: int) -> FeatureFusion | MultiScaleFeatureFusion:
-        if cfg.fusion.multiscale and not multiscale:
-            raise ConfigError("fusion.multiscale: this method's fusion has no multi-scale form (multi-scale fusion "
-                              "is for the per-cell fusions: attention, where2comm, concat, max, bm2cp)")
+        sent_with = communication(cfg) if callable(communication) else communication
+        part = collab_fusion_part(fusion, cfg, key="fusion", communication=sent_with)
         try:
-            fuse = collab_fusion(cfg, lambda c: fusion(cfg, c), channels=channels)
+            fuse = collab_fusion(cfg, lambda c: part.build(cfg, channels=c), channels=channels)
         except ValueError as exc:
             raise ConfigError(f"fusion: {exc}") from None
         confidence = cfg.comm.confidence_input if confidence_from_config else "features"  # checked by its type
-        return feature_collaboration(cfg, communication=communication(cfg), fusion=fuse, confidence_input=confidence)
+        comm = COMMUNICATIONS.get(sent_with, key="communication").build(cfg, channels=channels)
+        return feature_collaboration(cfg, communication=comm, fusion=fuse, confidence_input=confidence)
 
     return build
 
@@ -244,89 +242,62 @@ def fcooper(params: dict[str, Any]) -> CollaborativeDetector:
     def before(cfg: DetectorConfig) -> bool:
         return cfg.fusion.fcooper_stage == "pillars"
 
-    def communication(cfg: DetectorConfig) -> Communication:
-        return OccupiedCommunication() if before(cfg) else DenseCommunication()
+    def communication(cfg: DetectorConfig) -> str:
+        return "occupied" if before(cfg) else "dense"
 
-    return pointpillars(params, collaborate=feature_fusion(communication, lambda cfg, c: MaxFusion(channels=c),
-                                                           multiscale=True), fuse_before_backbone=before)
+    return pointpillars(params, collaborate=feature_fusion(communication, "max"), fuse_before_backbone=before)
 
 
 @register("concat")
 def concat(params: dict[str, Any]) -> CollaborativeDetector:
     """Dense BEV features, [ego, max of collaborators] concatenated and mixed by a 1x1 conv."""
-    return pointpillars(params, collaborate=feature_fusion(
-        _dense, lambda cfg, c: ConcatFusion(channels=c, bn_momentum=cfg.bn_momentum), multiscale=True))
+    return pointpillars(params, collaborate=feature_fusion("dense", "concat"))
 
 
 @register("attention")
 def attention(params: dict[str, Any]) -> CollaborativeDetector:
     """Dense BEV features, per-cell multi-head attention across agents (OpenCOOD AttFusion, learned)."""
-    return pointpillars(params, collaborate=feature_fusion(_dense, _attention, multiscale=True))
+    return pointpillars(params, collaborate=feature_fusion("dense", "attention"))
 
 
 @register("where2comm")
 def where2comm(params: dict[str, Any]) -> CollaborativeDetector:
     """Where2comm: confidence-selected sparse BEV cells, attention fusion."""
-    return pointpillars(params, collaborate=feature_fusion(where2comm_communication, _attention,
-                                                           confidence_from_config=True, multiscale=True))
+    return pointpillars(params, collaborate=feature_fusion("where2comm", "attention", confidence_from_config=True))
 
 
 @register("v2vnet")
 def v2vnet(params: dict[str, Any]) -> CollaborativeDetector:
     """V2VNet: dense BEV features, K rounds of masked mean messages and ConvGRU updates (``fusion.v2vnet``)."""
-    return pointpillars(params, collaborate=feature_fusion(
-        _dense, lambda cfg, c: V2VNetFusion(channels=c, rounds=cfg.fusion.v2vnet.rounds,
-                                            kernel=cfg.fusion.v2vnet.kernel)))
+    return pointpillars(params, collaborate=feature_fusion("dense", "v2vnet"))
 
 
 @register("cobevt")
 def cobevt(params: dict[str, Any]) -> CollaborativeDetector:
     """CoBEVT: dense BEV features, fused axial (local window + dilated grid) attention over agents x cells."""
-    def fusion(cfg: DetectorConfig, c: int) -> CoBEVTFusion:
-        f = cfg.fusion.cobevt
-        return CoBEVTFusion(channels=c, depth=f.depth, window=f.window, dim_head=f.dim_head,
-                            ffn_ratio=f.ffn_ratio, dropout=f.dropout, max_agents=f.max_agents)
-
-    return pointpillars(params, collaborate=feature_fusion(_dense, fusion))
+    return pointpillars(params, collaborate=feature_fusion("dense", "cobevt"))
 
 
 @register("when2com")
 def when2com(params: dict[str, Any]) -> CollaborativeDetector:
     """When2com: request / match / select handshake with learned keys and queries, pruned links at test,
     the ego's map the attention-weighted sum of the agents' maps (``fusion.when2com``)."""
-    def communication(cfg: DetectorConfig) -> When2comCommunication:
-        # The key / query MLPs flatten the backbone's output map: its channels and grid fix their sizes.
-        network = bev_backbone(cfg, in_channels=cfg.pillars.channels)
-        w = cfg.fusion.when2com
-        return When2comCommunication(
-            channels=network.out_channels, map_shape=cfg.grid.spec().downsample(network.stride).shape,
-            query_size=w.query_size, key_size=w.key_size, mlp_hidden=w.mlp_hidden,
-            encoder_channels=w.encoder_channels, encoder_strides=w.encoder_strides,
-            prune_threshold=w.prune_threshold, bn_momentum=cfg.bn_momentum,
-        )
-
-    return pointpillars(params, collaborate=feature_fusion(communication, lambda cfg, c: When2comFusion(channels=c)))
+    return pointpillars(params, collaborate=feature_fusion("when2com", "when2com"))
 
 
 @register("v2xvit")
 def v2xvit(params: dict[str, Any]) -> CollaborativeDetector:
     """V2X-ViT: dense BEV features, delay-aware positional encoding, heterogeneous multi-agent attention and
     multi-scale window attention (``fusion.v2xvit``)."""
-    def fusion(cfg: DetectorConfig, c: int) -> V2XViTFusion:
-        f = cfg.fusion.v2xvit
-        return V2XViTFusion(channels=c, depth=f.depth, heads=f.heads, dim_head=f.dim_head, windows=f.windows,
-                            window_heads=f.window_heads, window_dim_heads=f.window_dim_heads,
-                            ffn_ratio=f.ffn_ratio, dropout=f.dropout, dpe_ratio=f.dpe_ratio)
-
-    return pointpillars(params, collaborate=feature_fusion(_dense, fusion))
+    return pointpillars(params, collaborate=feature_fusion("dense", "v2xvit"))
 
 
 @register("disconet")
 def disconet(params: dict[str, Any]) -> CollaborativeDetector:
     """DiscoNet: dense BEV features, per-cell edge weights softmaxed over agents (``fusion.disconet``), trained
-    against a frozen early-fusion teacher (``distill``: its run folder, loaded for training only)."""
-    model = pointpillars(params, collaborate=feature_fusion(
-        _dense, lambda cfg, c: DiscoFusion(channels=c, hidden=cfg.fusion.disconet.hidden, bn_momentum=cfg.bn_momentum)))
+    against a frozen early-fusion teacher (``distill``: its run folder or packaged weights, loaded for training
+    only)."""
+    model = pointpillars(params, collaborate=feature_fusion("dense", "disconet"))
     distill = detector_config(params).distill
     if distill.weight > 0:  # the detector adds the loss's terms to the task loss (CollaborativeDetector.loss)
         model.aux_loss = DistillationLoss(teacher=distill.teacher, weight=distill.weight, grid=model.head.grid,

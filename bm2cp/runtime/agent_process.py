@@ -69,7 +69,7 @@ def agent_main(spec_json: str, row: int, ego_address: str) -> None:
     torch.set_num_threads(1)
     spec = FleetSpec.from_json(spec_json)
     weights, run_dir, cfg, split = resolve_replay(Path(spec.path), spec.overrides, split=spec.split,
-                                                  device=spec.device)
+                                                  device=spec.device, imports=spec.imports)
     loaded = load_replay(weights, run_dir, cfg, split)
     model = loaded.model.eval()
     collate = build_collate(cfg)

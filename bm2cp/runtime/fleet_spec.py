@@ -22,6 +22,8 @@ class FleetSpec:
         wait_s: real seconds a participant waits for a peer's round before counting it missing (the emulated
             clock decides what is late; this bound only keeps a dead or stalled process from blocking).
         idle_s: an agent process exits when no tick comes for this long.
+        imports: the modules of other packages the ego imported (``--import`` and the stored config's,
+            :mod:`bm2cp.plugins`); every agent process imports them before it loads the checkpoint.
     """
 
     path: str
@@ -33,6 +35,7 @@ class FleetSpec:
     key: bytes | None = None
     wait_s: float = 30.0
     idle_s: float = 600.0
+    imports: list[str] = field(default_factory=list)
 
     def codec_object(self) -> Codec:
         return Codec(features=CODINGS_BY_NAME[self.codec])

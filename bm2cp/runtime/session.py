@@ -13,7 +13,7 @@ import torch
 from torch.utils.data import DataLoader
 
 from bm2cp.data.io import write_json, write_yaml
-from bm2cp.data.io.files import atomic_write_bytes
+from bm2cp.data.io.files import atomic_write_bytes, read_regular
 from bm2cp.engine import builders
 from bm2cp.engine.checkpoint import load_model_weights, read_model_metadata, resolve_checkpoint
 from bm2cp.engine.distributed import env_dist_info, resolve_device
@@ -53,6 +53,7 @@ class ReplayRequest:
     log: Path | None = None
     agents_as_processes: bool = False
     wait_s: float = 30.0
+    imports: list[str] = field(default_factory=list)  # --import: passed to every agent process too
 
 
 @dataclass
@@ -84,10 +85,8 @@ def _channel(req: ReplayRequest) -> ChannelSettings:
 def _key(path: Path | None) -> bytes | None:
     if path is None:
         return None
-    try:
-        key = path.read_bytes().strip()
-    except OSError as exc:
-        raise ConfigError(f"--key-file {path}: {exc.strerror or exc}") from None
+    # a regular file of a few bytes: a FIFO, /dev/zero or a multi-GB sparse file is refused before any read
+    key = read_regular(path, "key", error=lambda p, why: ConfigError(f"--key-file {p}: {why}")).strip()
     if len(key) < _MIN_KEY_BYTES:
         raise ConfigError(f"--key-file {path}: a fleet key needs at least {_MIN_KEY_BYTES} bytes, got {len(key)}")
     return key
@@ -110,12 +109,14 @@ class Loaded:
                           collate_fn=builders.build_collate(self.cfg), num_workers=self.cfg.data.num_workers)
 
 
-def resolve_replay(path: Path, overrides: list[str], *, split: str | None, device: str | None):
-    """(weights, run dir, config, split) of a replay request, checked before anything is built."""
+def resolve_replay(path: Path, overrides: list[str], *, split: str | None, device: str | None,
+                   imports: list[str] = ()):
+    """(weights, run dir, config, split) of a replay request, checked before anything is built; ``imports``
+    (``--import``) and the stored config's are imported first, as for ``bm2cp eval``."""
     weights, run_dir = resolve_checkpoint(path)
     metadata = read_model_metadata(weights)
-    cfg = evaluation_config(EvalRequest(path=path, overrides=overrides, device=device, batch_size=1),
-                            metadata, str(weights))
+    cfg = evaluation_config(EvalRequest(path=path, overrides=overrides, device=device, batch_size=1,
+                                        imports=list(imports)), metadata, str(weights))
     return weights, run_dir, cfg, split or cfg.data.test_split
 
 
@@ -133,7 +134,8 @@ def load_replay(weights: Path, run_dir: Path | None, cfg: Any, split: str) -> Lo
 def replay_checkpoint(req: ReplayRequest) -> ReplayReport:
     """Run the replay of ``req`` (every input checked before any inference)."""
     channel, key = _channel(req), _key(req.key_file)
-    weights, run_dir, cfg, split = resolve_replay(req.path, req.overrides, split=req.split, device=req.device)
+    weights, run_dir, cfg, split = resolve_replay(req.path, req.overrides, split=req.split, device=req.device,
+                                                  imports=req.imports)
     mode = "processes" if req.agents_as_processes else "replay"
     out = req.out or default_result_path(weights, run_dir, f"{split}_{mode}-{req.codec}")
     log_path = req.log or out.with_suffix(".frames.jsonl")
@@ -156,7 +158,7 @@ def replay_checkpoint(req: ReplayRequest) -> ReplayReport:
         from bm2cp.runtime.fleet_spec import FleetSpec
 
         spec = FleetSpec(path=str(req.path), overrides=list(req.overrides), split=split, device=req.device,
-                         codec=req.codec, channel=channel, key=key, wait_s=req.wait_s)
+                         codec=req.codec, channel=channel, key=key, wait_s=req.wait_s, imports=list(cfg.imports))
         frames, logs = run_fleet(spec, loaded, indices)
     else:
         replayer = Replayer(model=model, codec=codec, channel=channel, key=key)

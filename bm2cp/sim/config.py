@@ -12,7 +12,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Literal
 
-from bm2cp.config import config_from_dict, load_config, read_yaml_mapping
+from bm2cp.config import config_from_dict, load_config, ranged, read_yaml_mapping
 from bm2cp.errors import ConfigError
 
 
@@ -33,20 +33,20 @@ class LidarConfig:
     drops its own-body returns.
     """
 
-    channels: int = 32
-    fov_up: float = 2.0
-    fov_down: float = -25.0
-    azimuth_resolution: float = 0.4
-    max_range: float = 80.0
-    min_range: float = 0.8
-    mount_x: float = 0.0
-    mount_y: float = 0.0
-    roof_clearance: float = 0.42
-    noise_std: float = 0.02
-    dropoff_general_rate: float = 0.1
-    dropoff_intensity_limit: float = 0.2
-    dropoff_zero_intensity: float = 0.3
-    atmosphere_attenuation_rate: float = 0.004
+    channels: int = ranged(32, ge=1, le=512)
+    fov_up: float = ranged(2.0, ge=-90.0, le=90.0)
+    fov_down: float = ranged(-25.0, ge=-90.0, le=90.0)
+    azimuth_resolution: float = ranged(0.4, ge=0.05, le=360.0)
+    max_range: float = ranged(80.0, gt=0.0, le=1000.0)
+    min_range: float = ranged(0.8, ge=0.0, le=1000.0)
+    mount_x: float = ranged(0.0, ge=-50.0, le=50.0)
+    mount_y: float = ranged(0.0, ge=-50.0, le=50.0)
+    roof_clearance: float = ranged(0.42, ge=0.0, le=50.0)
+    noise_std: float = ranged(0.02, ge=0.0, le=10.0)
+    dropoff_general_rate: float = ranged(0.1, ge=0.0, le=1.0)
+    dropoff_intensity_limit: float = ranged(0.2, ge=0.0, le=1.0)
+    dropoff_zero_intensity: float = ranged(0.3, ge=0.0, le=1.0)
+    atmosphere_attenuation_rate: float = ranged(0.004, ge=0.0, le=1.0)
 
     def __post_init__(self) -> None:
         if self.channels < 1 or self.azimuth_resolution <= 0 or self.max_range <= self.min_range:
@@ -68,14 +68,14 @@ class CameraConfig:
     """
 
     name: str = "camera0"
-    width: int = 800
-    height: int = 600
-    focal: float = 335.64
-    x: float = 2.5
-    y: float = 0.0
-    z: float = 1.0
-    yaw: float = 0.0
-    pitch: float = 0.0
+    width: int = ranged(800, ge=8, le=8192)
+    height: int = ranged(600, ge=8, le=8192)
+    focal: float = ranged(335.64, gt=0.0, le=100_000.0)
+    x: float = ranged(2.5, ge=-50.0, le=50.0)
+    y: float = ranged(0.0, ge=-50.0, le=50.0)
+    z: float = ranged(1.0, ge=-50.0, le=50.0)
+    yaw: float = ranged(0.0, ge=-360.0, le=360.0)
+    pitch: float = ranged(0.0, ge=-90.0, le=90.0)
     above_roof: bool = False
 
     def __post_init__(self) -> None:
@@ -88,43 +88,52 @@ class WorldConfig:
     """Road network and roadside clutter."""
 
     layout: Literal["grid", "ring"] = "grid"
-    blocks_x: int = 3
-    blocks_y: int = 3
-    block_size_min: float = 70.0
-    block_size_max: float = 100.0
-    ring_radius: float = 90.0
-    lanes_per_direction: int = 2
-    lane_width: float = 3.5
-    parking_width: float = 2.6
-    sidewalk_width: float = 4.0
-    kerb_height: float = 0.15
-    building_gap_prob: float = 0.15
-    building_height_min: float = 6.0
-    building_height_max: float = 30.0
-    wall_prob: float = 0.5
-    tree_spacing: float = 14.0
-    pole_spacing: float = 30.0
-    parked_fraction: float = 0.35
+    blocks_x: int = ranged(3, ge=1, le=32)
+    blocks_y: int = ranged(3, ge=1, le=32)
+    block_size_min: float = ranged(70.0, gt=0.0, le=1000.0)
+    block_size_max: float = ranged(100.0, gt=0.0, le=1000.0)
+    ring_radius: float = ranged(90.0, gt=0.0, le=5000.0)
+    lanes_per_direction: int = ranged(2, ge=1, le=8)
+    lane_width: float = ranged(3.5, gt=0.0, le=20.0)
+    parking_width: float = ranged(2.6, ge=0.0, le=20.0)
+    sidewalk_width: float = ranged(4.0, ge=0.0, le=50.0)
+    kerb_height: float = ranged(0.15, ge=0.0, le=2.0)
+    building_gap_prob: float = ranged(0.15, ge=0.0, le=1.0)
+    building_height_min: float = ranged(6.0, ge=0.0, le=1000.0)
+    building_height_max: float = ranged(30.0, ge=0.0, le=1000.0)
+    wall_prob: float = ranged(0.5, ge=0.0, le=1.0)
+    tree_spacing: float = ranged(14.0, ge=1.0, le=1000.0)
+    pole_spacing: float = ranged(30.0, ge=1.0, le=1000.0)
+    parked_fraction: float = ranged(0.35, ge=0.0, le=1.0)
+
+    def __post_init__(self) -> None:
+        if self.block_size_min > self.block_size_max or self.building_height_min > self.building_height_max:
+            raise ValueError("world needs block_size_min <= block_size_max and "
+                             "building_height_min <= building_height_max")
 
 
 @dataclass
 class TrafficConfig:
     """Moving traffic: density, desired speeds, car-following (IDM) parameters, class mix, signal timing."""
 
-    vehicles_per_100m: float = 2.5
-    speed_min: float = 7.0
-    speed_max: float = 13.0
-    turn_speed: float = 5.5
-    idm_accel: float = 2.0
-    idm_decel: float = 3.0
-    idm_gap: float = 2.5
-    idm_headway: float = 1.2
-    class_weights: dict[str, float] = field(
-        default_factory=lambda: {"car": 0.55, "suv": 0.25, "van": 0.1, "truck": 0.06, "bus": 0.04})
-    signal_green: float = 12.0
-    signal_all_red: float = 3.0
-    warmup_steps: int = 30
-    dt: float = 0.1
+    vehicles_per_100m: float = ranged(2.5, ge=0.0, le=50.0)
+    speed_min: float = ranged(7.0, ge=0.0, le=100.0)
+    speed_max: float = ranged(13.0, ge=0.0, le=100.0)
+    turn_speed: float = ranged(5.5, gt=0.0, le=100.0)
+    idm_accel: float = ranged(2.0, gt=0.0, le=20.0)
+    idm_decel: float = ranged(3.0, gt=0.0, le=20.0)
+    idm_gap: float = ranged(2.5, ge=0.0, le=100.0)
+    idm_headway: float = ranged(1.2, ge=0.0, le=100.0)
+    class_weights: dict[str, float] = ranged(
+        default_factory=lambda: {"car": 0.55, "suv": 0.25, "van": 0.1, "truck": 0.06, "bus": 0.04}, ge=0.0, le=1000.0)
+    signal_green: float = ranged(12.0, gt=0.0, le=1000.0)
+    signal_all_red: float = ranged(3.0, ge=0.0, le=1000.0)
+    warmup_steps: int = ranged(30, ge=0, le=100_000)
+    dt: float = ranged(0.1, gt=0.0, le=10.0)
+
+    def __post_init__(self) -> None:
+        if self.speed_min > self.speed_max:
+            raise ValueError(f"traffic speed_min {self.speed_min} exceeds speed_max {self.speed_max}")
 
 
 @dataclass
@@ -135,13 +144,13 @@ class AgentsConfig:
     with this probability, drawn per CAV and scenario (real fleets mix LiDAR models).
     """
 
-    min_cavs: int = 2
-    max_cavs: int = 4
-    max_distance: float = 60.0
-    rsu_prob: float = 0.3
-    rsu_height: float = 5.5
-    rsu_offset: float = 1.0
-    sparse_lidar_prob: float = 0.0
+    min_cavs: int = ranged(2, ge=1, le=64)
+    max_cavs: int = ranged(4, ge=1, le=64)
+    max_distance: float = ranged(60.0, gt=0.0, le=1000.0)
+    rsu_prob: float = ranged(0.3, ge=0.0, le=1.0)
+    rsu_height: float = ranged(5.5, ge=0.0, le=100.0)
+    rsu_offset: float = ranged(1.0, ge=-100.0, le=100.0)
+    sparse_lidar_prob: float = ranged(0.0, ge=0.0, le=1.0)
 
     def __post_init__(self) -> None:
         if not 1 <= self.min_cavs <= self.max_cavs:
@@ -157,13 +166,17 @@ class RenderConfig:
     ``pixel_noise`` (std of Gaussian noise in 8-bit units) is off by default: it doubles the PNG size.
     """
 
-    sun_elevation_min: float = 25.0
-    sun_elevation_max: float = 65.0
-    sun_intensity: float = 1.0
-    ambient: float = 0.38
+    sun_elevation_min: float = ranged(25.0, ge=0.0, le=90.0)
+    sun_elevation_max: float = ranged(65.0, ge=0.0, le=90.0)
+    sun_intensity: float = ranged(1.0, ge=0.0, le=100.0)
+    ambient: float = ranged(0.38, ge=0.0, le=10.0)
     shadows: bool = True
-    haze_distance: float = 700.0
-    pixel_noise: float = 0.0
+    haze_distance: float = ranged(700.0, gt=0.0, le=1e6)
+    pixel_noise: float = ranged(0.0, ge=0.0, le=255.0)
+
+    def __post_init__(self) -> None:
+        if self.sun_elevation_min > self.sun_elevation_max:
+            raise ValueError("render needs sun_elevation_min <= sun_elevation_max")
 
 
 @dataclass
@@ -181,7 +194,7 @@ class SimConfig:
     cameras: list[CameraConfig] = field(default_factory=list)
     rsu_cameras: list[CameraConfig] = field(default_factory=list)
     render: RenderConfig = field(default_factory=RenderConfig)
-    frame_stride: int = 1
+    frame_stride: int = ranged(1, ge=1, le=1000)
     pcd_encoding: Literal["ascii", "binary"] = "binary"
     write_depth: bool = True
 

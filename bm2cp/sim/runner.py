@@ -19,7 +19,7 @@ from pathlib import Path
 import yaml
 from tqdm import tqdm
 
-from bm2cp.data.io.files import atomic_write_bytes
+from bm2cp.data.io.files import atomic_write_bytes, read_regular
 from bm2cp.config import config_to_dict
 from bm2cp.errors import ConfigError
 from bm2cp.sim.config import SimConfig
@@ -59,7 +59,8 @@ def _check_config(out: Path, cfg: SimConfig) -> None:
     path = out / _DONE / "config.yaml"
     current = yaml.safe_dump(config_to_dict(cfg), sort_keys=True)
     if path.is_file():
-        if path.read_text() != current:
+        if read_regular(path, "config", error=lambda p, why: ConfigError(f"{p}: {why}")).decode(
+                "utf-8", errors="replace") != current:
             raise ConfigError(f"{out}: was generated with another simulator config ({path}); "
                               "use a new --out folder or the same preset and overrides")
         return

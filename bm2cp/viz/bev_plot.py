@@ -15,6 +15,7 @@ from typing import Sequence
 
 import numpy as np
 
+from bm2cp.data.io.files import named_os_error
 from bm2cp.data.sample import CooperativeSample
 from bm2cp.eval.frames import FrameResult
 from bm2cp.geometry.boxes import boxes_to_bev_corners
@@ -91,6 +92,8 @@ def _save_atomically(fig, out: Path) -> None:
         os.chmod(tmp, 0o666 & ~umask)  # mkstemp's file is private (0600); a picture gets the usual mode
         fig.savefig(tmp, format="png", bbox_inches="tight")
         os.replace(tmp, out)
-    except BaseException:
+    except BaseException as exc:
         tmp.unlink(missing_ok=True)
+        if isinstance(exc, OSError):
+            raise named_os_error(exc, out) from None
         raise

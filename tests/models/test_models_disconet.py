@@ -233,9 +233,36 @@ def test_packaged_experiments_build(name):
     cfg = packaged_experiment(name, "disconet")
     model = build_model(cfg.model.name, cfg.model.params)
     assert isinstance(model.fusion, DiscoFusion) and isinstance(model.aux_loss, DistillationLoss)
-    assert model.aux_loss.source == f"runs/{name.replace('disconet', 'early')}"  # stage one's default run folder
+    # the lite teacher is the packaged lite-early; a full-scale one is stage one's default run folder
+    expected = "pretrained:lite-early" if name.startswith("lite-") else f"runs/{name.replace('disconet', 'early')}"
+    assert model.aux_loss.source == expected
     teacher = load_experiment(resolve_config(name.replace("disconet", "early")))
     assert cfg.optim == teacher.optim and cfg.data == teacher.data
     params = copy.deepcopy(cfg.model.params)
     del params["distill"]
     assert params == teacher.model.params  # the teacher's maps fit the student's
+
+
+@pytest.mark.parametrize("name", ["lite-disconet", "lite-disconet-dair"])
+def test_lite_experiments_find_the_packaged_teacher_without_a_run_folder(name, tmp_path, monkeypatch):
+    from safetensors.torch import load_file
+
+    from bm2cp.pretrained import weights_path
+
+    monkeypatch.chdir(tmp_path)  # no runs/ folder anywhere near
+    cfg = packaged_experiment(name, "disconet")
+    teacher = build_model(cfg.model.name, cfg.model.params).aux_loss.teacher
+    packaged = load_file(str(weights_path("lite-early")))
+    assert all(torch.equal(v, packaged[k]) for k, v in teacher.state_dict().items())
+    assert not teacher.training
+
+
+def test_a_full_scale_student_without_its_teacher_says_how_to_make_one(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    cfg = packaged_experiment("full-disconet-opv2v", "disconet")
+    loss = build_model(cfg.model.name, cfg.model.params).aux_loss
+    with pytest.raises(ConfigError) as info:
+        loss.teacher
+    message = str(info.value)
+    assert message.startswith(TEACHER_KEY) and "\n" not in message
+    assert "runs/full-early-opv2v: no such run folder" in message and "bm2cp train full-early-opv2v" in message

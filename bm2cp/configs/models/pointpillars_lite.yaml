@@ -37,7 +37,7 @@ comm:
   random_topk_train: true
   confidence_input: fused_alone   # the head scores each agent's map fused alone (CollaborativeDetector)
 distill:               # disconet's early-fusion teacher (DistillConfig; weight: its default, 1e4 / 256 per cell)
-  teacher: ""          # run folder of the teacher (bm2cp train lite-early ...), set by the experiment; training only
+  teacher: ""          # the teacher's run folder or pretrained:<name>, set by the experiment; training only
 fusion:
   attention_heads: 4
   fcooper_stage: pillars   # fcooper/max: max over pillar features before the backbone (F-Cooper VFF); backbone = OpenCOOD's

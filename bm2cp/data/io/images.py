@@ -1,21 +1,37 @@
-"""RGB images (PNG/JPG) and 16-bit depth PNGs: decoding checked up front, atomic writes."""
+"""RGB images (PNG/JPG) and 16-bit depth PNGs: decoding checked up front, atomic writes.
+
+An image's size is read from its header and bounded (:data:`MAX_IMAGE_SIDE`, :data:`MAX_IMAGE_PIXELS`) before
+anything is decoded, so a small file whose header claims 12000 x 12000 pixels costs no decode and no memory.
+"""
 
 from __future__ import annotations
 
 import io
+import warnings
 from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 from PIL import Image, UnidentifiedImageError
 
-from bm2cp.data.io.files import atomic_write_bytes, read_bytes
+from bm2cp.data.io.files import atomic_write_bytes, open_regular, read_bytes
 from bm2cp.errors import DataFormatError
 
 
 #: Checks an image's (H, W), read from its header before decoding; raises DataFormatError on a mismatch.
 SizeCheck = Callable[[tuple[int, int]], None]
 _IMAGE_ERRORS = (UnidentifiedImageError, OSError, SyntaxError, ValueError, Image.DecompressionBombError)
+#: Largest width or height of an image that is decoded (8K video is 7680 wide).
+MAX_IMAGE_SIDE = 8192
+#: Most pixels of an image that is decoded: 2**25, four times a 4K frame (an RGB decode of it takes 100 MB).
+MAX_IMAGE_PIXELS = 1 << 25
+
+
+def _check_header_size(path: Path, img: Image.Image) -> None:
+    h, w = img.height, img.width
+    if max(h, w) > MAX_IMAGE_SIDE or h * w > MAX_IMAGE_PIXELS:
+        raise DataFormatError(path, f"the image header claims {w} x {h} pixels, more than a camera image may "
+                                    f"hold (sides <= {MAX_IMAGE_SIDE}, <= {MAX_IMAGE_PIXELS} pixels)")
 
 
 def _why(exc: BaseException) -> str:
@@ -23,11 +39,14 @@ def _why(exc: BaseException) -> str:
 
 
 def _open_image(path: Path, check_size: SizeCheck | None = None) -> Image.Image:
-    data = read_bytes(path)
+    data = read_bytes(path, "image")
     try:
-        img = Image.open(io.BytesIO(data))
+        with warnings.catch_warnings():  # PIL warns of large headers; _check_header_size refuses them itself
+            warnings.simplefilter("ignore", Image.DecompressionBombWarning)
+            img = Image.open(io.BytesIO(data))
     except _IMAGE_ERRORS as exc:
         raise DataFormatError(path, f"corrupt or truncated image: {_why(exc)}") from None
+    _check_header_size(path, img)
     if check_size is not None:
         check_size((img.height, img.width))  # before decoding: a wrong size costs no decode
     try:
@@ -40,13 +59,12 @@ def _open_image(path: Path, check_size: SizeCheck | None = None) -> Image.Image:
 def image_size(path: str | Path) -> tuple[int, int]:
     """(H, W) of a PNG/JPG from its header alone (only the first bytes are read, nothing is decoded)."""
     path = Path(path)
-    if not path.is_file():
-        read_bytes(path)  # the same "file not found" / "is a folder" errors as the readers
-    try:
-        with Image.open(path) as img:
-            return img.height, img.width
-    except _IMAGE_ERRORS as exc:
-        raise DataFormatError(path, f"corrupt image header: {_why(exc)}") from None
+    with open_regular(path, "image") as fh:
+        try:
+            with Image.open(fh) as img:
+                return img.height, img.width
+        except _IMAGE_ERRORS as exc:
+            raise DataFormatError(path, f"corrupt image header: {_why(exc)}") from None
 
 
 def read_image(path: str | Path, *, check_size: SizeCheck | None = None) -> np.ndarray:

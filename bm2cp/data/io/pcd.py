@@ -31,6 +31,9 @@ _PCD_TYPES = {("F", 4): "f4", ("F", 8): "f8", ("I", 1): "i1", ("I", 2): "i2", ("
 _MAX_HEADER_BYTES = 1 << 16
 #: Largest COUNT of one field: the longest descriptors PCL stores in a field are far shorter (VFH 308, ESF 640).
 _MAX_COUNT = 4096
+#: Most points a PCD header may declare: 2**24, over a hundred times a 128-channel sweep (~130k points);
+#: checked before the body is parsed, with the file's size bounded before it is read (files.MAX_BYTES).
+MAX_POINTS = 1 << 24
 _HEADER_INT = re.compile(r"-?[0-9]{1,19}")  # ASCII digits only; int() would also take '1_0' or other scripts
 #: Largest plausible |coordinate| of a point (metres, in the sensor frame). Automotive LiDARs reach a few
 #: hundred metres (Velodyne / Hesai datasheets: <= 250 m; CARLA's OPV2V LiDAR 120 m); 1e4 m leaves ample room
@@ -105,6 +108,9 @@ def _pcd_layout(path: Path, header: dict[str, list[str]]) -> tuple[np.dtype, int
         raise DataFormatError(path, "PCD header has neither POINTS nor WIDTH")
     if points < 0 or height < 0 or (width is not None and width < 0):
         raise DataFormatError(path, "PCD header has a negative POINTS, WIDTH or HEIGHT")
+    if points > MAX_POINTS:
+        raise DataFormatError(path, f"PCD header declares {points} POINTS, more than the {MAX_POINTS} a sweep "
+                                    "may hold")
     bad = next((c for c in counts_i if not 1 <= c <= _MAX_COUNT), None)
     if bad is not None:
         raise DataFormatError(path, f"PCD header COUNT must be between 1 and {_MAX_COUNT}, got {bad}")
@@ -203,7 +209,7 @@ def read_pcd(path: str | Path) -> np.ndarray:
     Non-finite points are dropped. Raises DataFormatError on a missing, garbage, truncated or inconsistent file.
     """
     path = Path(path)
-    raw = read_bytes(path)
+    raw = read_bytes(path, "pcd")
     header, offset = _parse_pcd_header(path, raw)
     dtype, points, encoding = _pcd_layout(path, header)
     body = raw[offset:]

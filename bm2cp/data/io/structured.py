@@ -154,7 +154,7 @@ def read_yaml(path: str | Path) -> dict:
     """Read a YAML mapping safely (see :class:`_DatasetYamlLoader`); an empty or non-mapping file, an alias bomb
     or a too deep nesting is an error (one line naming the file, the line and column)."""
     path = Path(path)
-    text = read_bytes(path)
+    text = read_bytes(path, "yaml")
     loader = _DatasetYamlLoader(text)
     try:
         node = loader.get_single_node()
@@ -179,7 +179,7 @@ def read_json(path: str | Path) -> Any:
     """Read a JSON file (any top-level type); a syntax error, non-UTF-8 text, an integer of more digits than
     Python converts, or a too deep nesting is a DataFormatError."""
     path = Path(path)
-    text = read_bytes(path)
+    text = read_bytes(path, "json")
     try:
         return json.loads(text)
     except (ValueError, UnicodeDecodeError) as exc:  # JSONDecodeError is a ValueError, so is the digit limit
