@@ -12,7 +12,7 @@ import torch
 import yaml
 
 from bm2cp.commands.demo import add_arguments
-from bm2cp.commands.train import packaged_configs
+from bm2cp.commands.train import packaged_configs, resolve_config
 from bm2cp.engine.builders import build_model
 from bm2cp.engine.checkpoint import load_model_weights, read_model_metadata
 from bm2cp.engine.experiment import experiment_from_yaml
@@ -118,3 +118,18 @@ def test_another_methods_file_in_place_of_the_packaged_one_does_not_load(fresh_s
 
     with pytest.raises(CheckpointError, match="does not fit the model"):
         packaged_ap(CHECK, fresh_split, weights=weights_path("lite-attention"))
+
+
+def test_the_demo_fine_tunes_the_packaged_architecture(tmp_path):
+    """The demo trains the experiment stored in the packaged weights (today's lite-bm2cp has a wider image trunk,
+    which the packaged file does not fit)."""
+    from bm2cp.commands.demo import _packaged_config
+    from bm2cp.engine.experiment import load_experiment
+    from bm2cp.errors import CheckpointError
+
+    path = PRETRAINED / "lite-bm2cp.safetensors"
+    cfg = load_experiment(_packaged_config(path, tmp_path / "configs"))
+    load_model_weights(build_model(cfg), path, model_name=cfg.model.name)  # fits strictly
+    today = load_experiment(resolve_config("lite-bm2cp"))
+    with pytest.raises(CheckpointError):
+        load_model_weights(build_model(today), path, model_name=today.model.name)

@@ -8,7 +8,8 @@ Steps (each one a `bm2cp` subcommand, so every step can also be run by hand):
      README there) on the new test split: AP@0.3/0.5/0.7 and communication volume per method;
   5. `bm2cp train lite-METHOD` of a few methods on the new data (a short schedule by default; resumes if
      interrupted), then `bm2cp eval` of each. A method with packaged weights is fine-tuned from them
-     (``model.init_from``); ``--from-scratch`` starts every method from random weights;
+     (``model.init_from``) with the experiment stored in those weights (OUT/configs/; today's ``lite-METHOD``
+     may build another architecture); ``--from-scratch`` trains ``lite-METHOD`` from random weights;
   6. OUT/report.md: one table of all of it.
 
 The default sizes finish in about 5 minutes on 2 CPU cores. The packaged rows are the comparison of methods.
@@ -86,6 +87,17 @@ def _fmt(value: float | None, scale: float = 100.0, spec: str = ".2f") -> str:
     return format(scale * value, spec)
 
 
+def _packaged_config(weights: Path, folder: Path) -> Path:
+    """The experiment the packaged ``weights`` were trained with (their stored config), written to ``folder``:
+    fine-tuning starts from the packaged model, whose architecture may differ from today's ``lite-<m>``."""
+    from bm2cp.engine.checkpoint import read_model_metadata
+
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / f"{weights.stem}.yaml"
+    path.write_text(read_model_metadata(weights)["config"])
+    return path
+
+
 def run(args: argparse.Namespace) -> int:
     from bm2cp.config import read_yaml_mapping
 
@@ -122,7 +134,8 @@ def run(args: argparse.Namespace) -> int:
         packaged = PRETRAINED / f"lite-{method}.safetensors"
         init = [] if args.from_scratch or not packaged.is_file() else [f"model.init_from={packaged}",
                                                                        f"optim.lr={_fine_tune_lr(method)}"]
-        _step(f"train {method}", ["train", f"lite-{method}", f"data.root={data.resolve()}",
+        experiment = f"lite-{method}" if not init else str(_packaged_config(packaged, out / "configs"))
+        _step(f"train {method}", ["train", experiment, f"data.root={data.resolve()}",
                                   f"optim.epochs={args.epochs}", f"run.seed={args.seed}", *init, "--out",
                                   str(run_dir), "--resume"])
         result = out / "results" / f"{method}.yaml"
