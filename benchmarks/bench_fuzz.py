@@ -1,5 +1,7 @@
 """Fuzz run of every input reader (issue 15): PCD, YAML, JSON, predictions NPZ (+ scoring), safetensors weights,
-checkpoint training state and KEY=VALUE overrides, ``--n`` generated inputs each (default 10,000).
+checkpoint training state and KEY=VALUE overrides; and of every generator of issue 30 (wire and gate frames,
+payload schema per kind, round envelopes, ranged config values, dataset names, duplicate YAML keys); ``--n``
+generated inputs each (default 10,000).
 
 Run: ``.venv/bin/python benchmarks/bench_fuzz.py [--n 10000] [--readers pcd,yaml] [--jobs 2] [--seed 0]``
 
@@ -9,7 +11,9 @@ numbers and words, wrong dtypes and shapes, forged zip / npy / safetensors heade
 (``--limit``). Printed per reader: inputs, parsed ok (a valid value), clear errors (a BM2CPError of one line
 naming the file), long (the same, over 1,000 characters), unclear (several lines, or the file not named),
 invalid (a value that is not valid accepted), other exceptions (tracebacks), hangs, the most CPU time one
-input took, and the CPU and wall time of the reader's run; then one example of every distinct failure.
+input took, and the CPU and wall time of the reader's run; then the figures of issue 30 per generator (cases,
+tracebacks, hangs, silent accepts, data loss, escapes; see :data:`FIGURES`); then one example of every distinct
+failure.
 About 3 minutes of CPU time at the default ``--n``. Exit status 0 unless ``--strict`` and something failed.
 """
 
@@ -35,6 +39,16 @@ COLUMNS = {"ok": "parsed ok", "error": "clear errors", "long": "long msgs", "unc
            "invalid": "invalid", "crash": "other exc.", "hang": "hangs"}
 
 
+#: The issue-30 figures per generator: cases, tracebacks (other exceptions), hangs, silent accepts (an invalid
+#: value accepted), data loss and escapes (invalid values whose oracle says ``data loss:`` / ``escape:``).
+FIGURES = ("cases", "tracebacks", "hangs", "silent accepts", "data loss", "escapes")
+
+
+def _invalid_kind(detail: str) -> str:
+    return "escapes" if detail.startswith("escape:") else "data loss" if detail.startswith("data loss:") \
+        else "silent accepts"
+
+
 def fuzz_reader(job: tuple[str, int, int, float, int]) -> dict:
     """Run ``n`` inputs through one reader: counts per outcome, the slowest input, the first of each failure."""
     name, n, seed, limit, show = job
@@ -48,6 +62,8 @@ def fuzz_reader(job: tuple[str, int, int, float, int]) -> dict:
             data = target.generate(random.Random(f"{seed}:{name}:{i}"))
             outcome = run_one(target, data, limit_s=limit)
             counts[outcome.kind] += 1
+            if outcome.kind == "invalid":
+                counts[_invalid_kind(outcome.detail)] += 1
             slowest = max(slowest, outcome.cpu_s)
             if outcome.kind not in ("ok", "error"):
                 lines = outcome.detail.strip().splitlines() or [""]
@@ -89,13 +105,18 @@ def main() -> int:
     print("-" * len(header))
     total: Counter[str] = Counter()
     for r in results:
-        total.update(r["counts"])
-        print(f"{r['name']:20s} {sum(r['counts'].values()):7d} "
+        total.update(r["counts"])  # OUTCOMES plus the split of "invalid" into FIGURES
+        print(f"{r['name']:20s} {sum(r['counts'][k] for k in OUTCOMES):7d} "
               + " ".join(f"{r['counts'][k]:12d}" for k in OUTCOMES)
               + f" {r['slowest'] * 1000:12.1f} {r['cpu']:7.1f} {r['seconds']:7.1f}")
-    print(f"{'all':20s} {sum(total.values()):7d} " + " ".join(f"{total[k]:12d}" for k in OUTCOMES)
+    print(f"{'all':20s} {sum(total[k] for k in OUTCOMES):7d} " + " ".join(f"{total[k]:12d}" for k in OUTCOMES)
           + f" {max(r['slowest'] for r in results) * 1000:12.1f} {sum(r['cpu'] for r in results):7.1f}"
           + f" {time.perf_counter() - start:7.1f}")
+    print(f"\n{'generator':20s} " + " ".join(f"{k:>14s}" for k in FIGURES))
+    for r in results + [{"name": "all", "counts": total}]:
+        c = r["counts"]
+        row = (sum(c[k] for k in OUTCOMES), c["crash"], c["hang"], c["silent accepts"], c["data loss"], c["escapes"])
+        print(f"{r['name']:20s} " + " ".join(f"{v:14d}" for v in row))
     examples = [text for r in results for text in r["failures"].values()]
     if examples:
         print(f"\n{len(examples)} distinct failure(s), one input each:")

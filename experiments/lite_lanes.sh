@@ -5,7 +5,9 @@
 #     newest complete checkpoint, its config and metrics) into RUNS_DIR, unless RUNS_DIR already has a newer one;
 #   - trains each lane's methods in turn with `bm2cp train ... --resume` (a finished run returns at once);
 #   - `experiments/lite_lanes.sh --save RUNS_DIR` copies every unfinished run's newest checkpoint back into
-#     experiments/progress/lite12/ (run it before a session ends, then commit).
+#     experiments/progress/lite12/, which git ignores: it survives a session only on the same machine. Training
+#     state is never committed (experiments/progress/README.md); a run that must outlive its machine restarts
+#     from its last packaged weights (`model.init_from`).
 #
 #   experiments/lite_lanes.sh DATA_DIR RUNS_DIR "LANE1 METHODS" "LANE2 METHODS"
 #   e.g. experiments/lite_lanes.sh data/opv2v-lite runs/lite12 "bm2cp early concat" "where2comm max"

@@ -38,6 +38,7 @@ Conventions chosen here:
 
 from __future__ import annotations
 
+from collections import Counter
 from pathlib import Path
 
 import numpy as np
@@ -195,13 +196,30 @@ class DAIRReader:
         return {split: list(ids) for split, ids in self._splits.items()}
 
     def problems(self) -> list[DataFormatError]:
-        """Unusable records of ``data_info.json``, then one problem per split file listing ids no record has."""
+        """Unusable records of ``data_info.json``, then one problem per split file listing ids no record has,
+        then one per split file that lists a frame twice or lists frames of an earlier split (train, validate,
+        test in that order): a frame both trained and evaluated on makes the evaluation say nothing."""
         found = list(self.record_problems)
         for split, ids in self.missing_split_ids().items():
             if ids:
                 found.append(DataFormatError(self.root / SPLIT_FILES[split],
                                              f"{len(ids)} frame id(s) of split {split} are not in "
                                              f"cooperative/data_info.json (first {ids[0]:06d})"))
+        earlier: dict[int, str] = {}
+        for split, ids in self._splits.items():
+            path = self.root / SPLIT_FILES[split]
+            twice = sorted(i for i, n in Counter(ids).items() if n > 1)
+            if twice:
+                found.append(DataFormatError(path, f"{len(twice)} frame id(s) listed twice in split {split} "
+                                                   f"(first {twice[0]:06d})"))
+            shared = sorted(set(ids) & set(earlier))
+            if shared:
+                others = " and ".join(f"{o} ({SPLIT_FILES[o]})" for o in sorted({earlier[i] for i in shared}))
+                found.append(DataFormatError(path, f"{len(shared)} frame id(s) of split {split} are also in split "
+                                                   f"{others} (first {shared[0]:06d}): a frame belongs to one "
+                                                   "split"))
+            for i in ids:
+                earlier.setdefault(i, split)
         return found
 
     def scenario_of(self, frame_id: int) -> str:

@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from bm2cp.data.camera_geometry import check_principal_point_central, check_skew
 from bm2cp.data.io import finite_array, read_json, require_key
 from bm2cp.errors import DataFormatError
 from bm2cp.data.names import check_name
@@ -183,15 +184,13 @@ class Intrinsic:
 
     def check_image(self, path: Path, shape: tuple[int, ...]) -> None:
         """DataFormatError (naming ``path``, the intrinsic file) when the intrinsics are not for an image of
-        ``shape`` (H, W, ...): another declared size, or a principal point outside the image."""
+        ``shape`` (H, W, ...): another declared size, or a principal point far from the image centre
+        (:func:`bm2cp.data.camera_geometry.check_principal_point_central`)."""
         h, w = int(shape[0]), int(shape[1])
         if self.size is not None and self.size != (h, w):
             raise DataFormatError(path, f"width x height {self.size[1]}x{self.size[0]} differ from the image's "
                                         f"{w}x{h}")
-        cx, cy = float(self.matrix[0, 2]), float(self.matrix[1, 2])
-        if not (0 <= cx <= w and 0 <= cy <= h):
-            raise DataFormatError(path, f"cam_K's principal point ({cx:g}, {cy:g}) lies outside the {w}x{h} "
-                                        f"image: the intrinsics are for another image size")
+        check_principal_point_central(path, self.matrix, (h, w), "cam_K")
 
 
 def _image_side(path: Path, value: Any, what: str) -> int:
@@ -209,6 +208,7 @@ def read_intrinsic(path: Path) -> Intrinsic:
         raise DataFormatError(path, "cam_K has a non-positive focal length")
     if not np.array_equal(k[2], [0.0, 0.0, 1.0]):
         raise DataFormatError(path, f"cam_K's last row must be 0 0 1, got {k[2].tolist()}")
+    check_skew(path, k, "cam_K")
     dist = calib.get("cam_D")
     distortion = None
     if dist is not None:

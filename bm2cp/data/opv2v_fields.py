@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from bm2cp.data.camera_geometry import check_proper_rotation, check_skew
 from bm2cp.data.io import finite_array, require_key, short_repr
 from bm2cp.data.types import VEHICLE_CLASSES
 from bm2cp.errors import DataFormatError
@@ -88,16 +89,19 @@ def pinhole_intrinsic(path: Path, value: object, what: str) -> np.ndarray:
     if k[1, 0] != 0 or not np.array_equal(k[2], [0.0, 0.0, 1.0]):
         raise DataFormatError(path, f"{what} is not a pinhole matrix (its lower rows must read [0, fy, cy], "
                                     "[0, 0, 1])")
+    check_skew(path, k, what)
     return k
 
 
 def rigid_transform(path: Path, value: object, what: str) -> np.ndarray:
-    """A 4x4 rotation + translation (translation within :data:`MAX_POSITION_M`, last row [0, 0, 0, 1])."""
+    """A 4x4 proper rotation (det +1, not a mirror) + translation (within :data:`MAX_POSITION_M`), last row
+    [0, 0, 0, 1]."""
     m = finite_array(path, value, (4, 4), what, bound=MAX_POSITION_M)
     r = m[:3, :3]
     if not np.array_equal(m[3], [0.0, 0.0, 0.0, 1.0]) or np.abs(r @ r.T - np.eye(3)).max() > ROTATION_TOLERANCE:
         raise DataFormatError(path, f"{what} is not a rigid transform (rotation rows not orthonormal, or last row "
                                     "not [0, 0, 0, 1])")
+    check_proper_rotation(path, r, what)
     return m
 
 

@@ -7,11 +7,13 @@ is not the fleet's. Then the frame is decoded, and every decode error is a count
 :meth:`Gate.accept` never raises on the frame's bytes.
 
 Reasons: ``malformed`` / ``crc`` (not a valid frame: truncated, bad CRC, inconsistent lengths or dimensions),
-``version``, ``unsigned`` / ``bad_tag`` (a fleet key is set and the tag is missing or wrong; a truncated or
-otherwise damaged signed frame fails its tag), ``unknown_sender``, ``wrong_receiver``, ``grid`` (BEV cells on
-another grid or of another shape), ``stale`` (older than ``max_age_ns`` before the receiver's clock),
-``future`` (stamped more than ``max_ahead_ns`` after the receiver's clock), ``replay`` (a timestamp not newer
-than the last one accepted from that sender for that kind and receiver).
+``version``, ``schema`` (a valid frame whose payload does not fit its kind: boxes that are not (K, 8), points
+that are not (N, 4), see :mod:`bm2cp.runtime.schema`), ``unsigned`` / ``bad_tag`` (a fleet key is set and the
+tag is missing or wrong; a truncated or otherwise damaged signed frame fails its tag), ``unknown_sender``,
+``wrong_receiver``, ``grid`` (BEV cells on another grid or of another shape), ``stale`` (older than
+``max_age_ns`` before the receiver's clock), ``future`` (stamped more than ``max_ahead_ns`` after the
+receiver's clock), ``replay`` (a timestamp not newer than the last one accepted from that sender for that kind
+and receiver).
 
 Timestamp window: a frame is stamped with its sensor time and arrives after it (compute and wire time), and
 the ego uses it only when it arrives within the deadline of that sensor time
@@ -32,6 +34,7 @@ from dataclasses import dataclass, field
 
 from bm2cp.runtime.auth import TAG_BYTES, verify
 from bm2cp.runtime.codec import Codec, Decoded, MalformedMessage, read_header
+from bm2cp.runtime.schema import payload_problem
 
 
 def timestamp_window(deadline_s: float) -> dict[str, int]:
@@ -85,6 +88,8 @@ class Gate:
         except MalformedMessage as exc:
             return self._drop(exc.reason)
         msg, head = decoded.message, decoded.header
+        if payload_problem(msg) is not None:
+            return self._drop("schema")
         if msg.sender not in self.known_senders:
             return self._drop("unknown_sender")
         if msg.receiver != self.receiver:

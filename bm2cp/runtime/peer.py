@@ -6,12 +6,15 @@ Envelopes: ``{"type": "data", "frame": F, "round": R, "from": ROW, "arrival_s": 
 message whose emulated arrival time (sender's link, :class:`bm2cp.runtime.link.Link`) is ``T``;
 ``{"type": "done", "frame": F, "round": R, "from": ROW, ...}`` says that ``ROW`` sent everything of that round
 (with its counts); ``hello`` / ``peers`` / ``tick`` / ``stop`` drive the fleet (:mod:`bm2cp.runtime.fleet`).
-An envelope that is not such a JSON object is dropped and counted, never unpickled or evaluated.
+An envelope that is not such a JSON object is dropped and counted, never unpickled or evaluated; so is one
+whose fields do not fit :func:`envelope_problem` (an arrival time that is NaN, infinite or beyond
+:data:`MAX_CLOCK_S`, counts that are not non-negative integers), so that no receiver does arithmetic on them.
 """
 
 from __future__ import annotations
 
 import json
+import math
 import time
 from dataclasses import dataclass, field
 from typing import Callable
@@ -20,6 +23,10 @@ import zmq
 
 LOOPBACK = "tcp://127.0.0.1"
 _MAX_ENVELOPE = 1 << 16
+#: Largest time (seconds on the fleet's clock, which starts at 0 with each replay) an envelope may carry:
+#: 10^9 s is over 30 years, far beyond any replay, and its nanoseconds (10^18) still fit int64.
+MAX_CLOCK_S = 1e9
+_COUNTS = ("messages", "lost", "bytes", "elements", "evaluator_bytes")
 
 
 @dataclass
@@ -135,13 +142,53 @@ def _parse(parts: list[bytes]) -> Envelope | None:
         head = json.loads(parts[0].decode("utf-8"))
     except (UnicodeDecodeError, ValueError):
         return None
-    if not isinstance(head, dict) or not isinstance(head.get("type"), str):
-        return None
-    for key in ("frame", "round", "from"):
-        if key in head and (not isinstance(head[key], int) or isinstance(head[key], bool)):
-            return None
-    if head["type"] in ("data", "done") and not all(k in head for k in ("frame", "round", "from")):
-        return None
-    if head["type"] == "data" and not isinstance(head.get("arrival_s"), (int, float)):
+    if envelope_problem(head) is not None:
         return None
     return Envelope(head=head, payload=parts[1])
+
+
+def _is_int(value: object) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _is_count(value: object) -> bool:
+    return _is_int(value) and 0 <= value < 2**63  # type: ignore[operator]
+
+
+def clock_time(value: object) -> bool:
+    """True when ``value`` is a real number (not a bool) within +-:data:`MAX_CLOCK_S`: finite, and its
+    nanoseconds fit int64."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return False
+    if isinstance(value, int):
+        return abs(value) <= MAX_CLOCK_S
+    return math.isfinite(value) and abs(value) <= MAX_CLOCK_S
+
+
+def envelope_problem(head: object) -> str | None:
+    """None when ``head`` is an envelope this module's receivers can use, else what is wrong with it: a JSON
+    object with a string ``type``; integer ``frame`` / ``round`` / ``from`` where present (all three on
+    ``data`` and ``done``); on ``data`` an ``arrival_s`` that :func:`clock_time` accepts; on ``done``, where
+    present, non-negative integer counts (``messages``, ``lost``, ``bytes``, ``elements``,
+    ``evaluator_bytes``), ``lost_to`` a list of integers and ``depth_outcomes`` a mapping of names to
+    non-negative integers."""
+    if not isinstance(head, dict) or not isinstance(head.get("type"), str):
+        return "not an object with a string 'type'"
+    for key in ("frame", "round", "from"):
+        if key in head and not _is_int(head[key]):
+            return f"'{key}' is not an integer"
+    if head["type"] in ("data", "done") and not all(k in head for k in ("frame", "round", "from")):
+        return "a data or done envelope without 'frame', 'round' and 'from'"
+    if head["type"] == "data" and not clock_time(head.get("arrival_s")):
+        return f"'arrival_s' is not a time within +-{MAX_CLOCK_S:g} s"
+    if head["type"] == "done":
+        for key in _COUNTS:
+            if key in head and not _is_count(head[key]):
+                return f"'{key}' is not a non-negative integer"
+        lost_to = head.get("lost_to", [])
+        if not isinstance(lost_to, list) or not all(_is_int(r) for r in lost_to):
+            return "'lost_to' is not a list of integers"
+        outcomes = head.get("depth_outcomes", {})
+        if not isinstance(outcomes, dict) or not all(_is_count(v) for v in outcomes.values()):
+            return "'depth_outcomes' is not a mapping of counts"
+    return None

@@ -17,7 +17,7 @@ from bm2cp.models.comm.message import Message
 from bm2cp.runtime.codec import Codec, WireHeader
 from bm2cp.runtime.gate import Gate
 from bm2cp.runtime.link import Link
-from bm2cp.runtime.peer import Collected, Peer
+from bm2cp.runtime.peer import Collected, Peer, clock_time, envelope_problem
 
 
 @dataclass
@@ -82,11 +82,29 @@ class Accepted:
 
 def accept_round(got: Collected, *, gate: Gate, sensor_s: float, deadline_s: float) -> Accepted:
     """Gate and decode the data of ``got`` addressed to ``gate.receiver``; count lost (from the senders'
-    done counts), late, gate drops and ``missing`` senders (no done: dead or stalled)."""
+    done counts), late, gate drops and ``missing`` senders (no done: dead or stalled).
+
+    A data envelope whose arrival time :func:`bm2cp.runtime.peer.clock_time` refuses (NaN, infinite or
+    far off: :class:`~bm2cp.runtime.peer.Peer` never delivers one, a caller building ``got`` itself might) or
+    precedes the sensor time, or whose sender is not an integer, is counted ``bad_envelope`` and its frame
+    dropped; a done envelope that :func:`~bm2cp.runtime.peer.envelope_problem` refuses counts no losses.
+    Nothing in ``got`` is raised on.
+    """
     out = Accepted()
     for env in got.data:
+        sender_field = env.head.get("from")
+        if not clock_time(env.head.get("arrival_s")) or isinstance(sender_field, bool) \
+                or not isinstance(sender_field, int):
+            out.outcomes["bad_envelope"] += 1
+            if isinstance(sender_field, int):
+                out.failed.add(sender_field)
+            continue
         arrival = float(env.head["arrival_s"])
         sender = int(env.head["from"])
+        if arrival < sensor_s:  # delivered before the frame it was computed from was taken
+            out.outcomes["bad_envelope"] += 1
+            out.failed.add(sender)
+            continue
         out.arrivals_s.append(arrival - sensor_s)
         if arrival - sensor_s > deadline_s:
             out.outcomes["late"] += 1
@@ -105,7 +123,8 @@ def accept_round(got: Collected, *, gate: Gate, sensor_s: float, deadline_s: flo
         out.messages.append(decoded.message)
         out.last_used_s = max(out.last_used_s, arrival - sensor_s)
     for sender, done in got.done.items():
-        lost = sum(1 for r in done.get("lost_to", []) if r == gate.receiver)
+        lost_to = done.get("lost_to", []) if envelope_problem(done) is None else []
+        lost = sum(1 for r in lost_to if r == gate.receiver)
         if lost:
             out.outcomes["lost"] += lost
             out.failed.add(sender)

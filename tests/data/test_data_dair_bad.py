@@ -124,6 +124,10 @@ BAD = [
     ("test.json", '["600000", "99999999999999999999"]', "item 1 does not fit int64"),
     ("test.json", '["600000", -600001]', "item 1 must be from 0 to 2**63 - 1"),
     ("test.json", '{"ids": ["600000"]}', "must hold a list of vehicle frame ids, got a mapping"),
+    # issue 30: a frame in two splits (trained on and evaluated on), or twice in one
+    ("train.json", '["600001"]', "1 frame id(s) of split test are also in split train (train.json) (first 600001)"),
+    ("val.json", '[600000, 600001]', "2 frame id(s) of split test are also in split validate (val.json) (first 600000)"),
+    ("test.json", '["600000", "600001", 600000]', "1 frame id(s) listed twice in split test (first 600000)"),
     # records of data_info.json: every key the reader uses; a record that cannot be used is never skipped
     (INFO, _set((0, "scenario"), {"a": 1}), "record 0.scenario must be a non-empty string, got a mapping"),
     (INFO, _drop(1, "vehicle_pointcloud_path"), "missing key 'vehicle_pointcloud_path' in record 1"),
@@ -164,6 +168,12 @@ BAD = [
     (INTRINSIC, _set(("cam_K",), [1e300, 0, 8, 0, 20, 6, 0, 0, 1]), "cam_K holds 1e+300, beyond the plausible range +-1e+06"),
     (INTRINSIC, _set(("cam_K",), [40.0, 0, 960, 0, 40, 540, 0, 0, 1]),
      "cam_K's principal point (960, 540) lies outside the 16x12 image"),
+    # issue 30: intrinsics for an image 1 / 0.6 or 1 / 4 the size of this one, an absurd skew
+    (INTRINSIC, _set(("cam_K",), [33.3, 0, 13.33, 0, 33.3, 10, 0, 0, 1]),
+     "cam_K's principal point (13.33, 10) lies far from the centre of the 16x12 image"),
+    (INTRINSIC, _set(("cam_K",), [5.0, 0, 2, 0, 5, 1.5, 0, 0, 1]),
+     "cam_K's principal point (2, 1.5) lies far from the centre of the 16x12 image"),
+    (INTRINSIC, _set(("cam_K",), [20.0, 500000, 8, 0, 20, 6, 0, 0, 1]), "cam_K has a skew of 500000 px"),
     (INTRINSIC, lambda d: {**d, "width": 1920, "height": 1080},
      "width x height 1920x1080 differ from the image's 16x12"),
     (INTRINSIC, lambda d: {**d, "width": 16.5, "height": 12}, "width must be an integer from 1 to 100000, got 16.5"),

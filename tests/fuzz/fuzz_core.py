@@ -54,6 +54,7 @@ class Target:
         parse: input -> the reader's value (writes the input where the reader reads it).
         check: value -> None; AssertionError says why a parsed value is not valid.
         names_file: text every error message must contain (the scratch file's name), or None.
+        max_cases: at most this many cases per run (a target whose case runs a command for seconds), or None.
     """
 
     name: str
@@ -62,6 +63,7 @@ class Target:
     parse: Callable[[bytes], Any]
     check: Callable[[Any], None]
     names_file: str | None = None
+    max_cases: int | None = None
 
     def generate(self, rng: random.Random) -> bytes:
         return self.mutate(rng.choice(self.seeds), rng, self.seeds)
@@ -105,8 +107,8 @@ def run_one(target: Target, data: bytes, *, limit_s: float = CPU_LIMIT_S) -> Out
     try:
         with cpu_limit(limit_s):
             value = target.parse(data)
-    except CpuTimeExceeded:
-        return Outcome("hang", f"over {limit_s} s of CPU time", time.process_time() - start)
+    except CpuTimeExceeded as exc:  # or a target's own wall-clock limit (a subclass, with its message)
+        return Outcome("hang", str(exc) or f"over {limit_s} s of CPU time", time.process_time() - start)
     except BM2CPError as exc:
         used = time.process_time() - start
         message = str(exc)

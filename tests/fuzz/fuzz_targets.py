@@ -7,12 +7,16 @@ from pathlib import Path
 from fuzz_checkpoints import overrides_target, state_target, weights_target
 from fuzz_core import Target
 from fuzz_files import json_target, pcd_target, yaml_target
+from fuzz_kinds import (duplicate_keys_target, envelope_target, names_target, ranges_target,
+                        schema_target)
 from fuzz_npz import predictions_target
 from fuzz_wire import gate_target, wire_target
 
 BUILDERS = {"pcd": pcd_target, "yaml": yaml_target, "json": json_target, "predictions-npz": predictions_target,
             "checkpoint-weights": weights_target, "checkpoint-state": state_target, "key=value": overrides_target,
-            "wire-frame": wire_target, "gate-frame": gate_target}
+            "wire-frame": wire_target, "gate-frame": gate_target, "payload-schema": schema_target,
+            "round-envelope": envelope_target, "config-ranges": ranges_target, "dataset-names": names_target,
+            "yaml-duplicate-keys": duplicate_keys_target}
 
 
 def build_targets(work: Path, names: list[str] | None = None) -> dict[str, Target]:

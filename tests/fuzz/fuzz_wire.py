@@ -14,12 +14,14 @@ import torch
 
 from bm2cp.models.comm.message import Message, pack_bev
 from bm2cp.runtime.auth import TAG_BYTES, sign
-from bm2cp.runtime.codec import HEADER_BYTES, Codec, Decoded, WireHeader
+from bm2cp.runtime.codec import FLAG_SIGNED, HEADER_BYTES, Codec, Decoded, WireHeader
 from bm2cp.runtime.gate import Gate
 from bm2cp.runtime.values import Float16Values, Float32Values, Int8Values
 from fuzz_core import Target, mutate_bytes
 
 _CODEC = Codec()
+#: The header's flags byte (magic 4 bytes, version u16, kind u8, then flags): bit 0 says the frame is signed.
+_FLAGS_BYTE = 7
 
 
 def _seed_messages() -> list[Message]:
@@ -73,7 +75,9 @@ def wire_target(work: Path) -> Target:
         out = mutate_bytes(seed, rng, pool)
         # Half the inputs get a valid CRC, so the decoder's own checks (lengths, kinds, shapes, indices,
         # values) are reached, not only the checksum.
-        return _with_crc(out, signed=bool(len(out) > 5 and out[5] & 1)) if rng.random() < 0.5 else out
+        if rng.random() >= 0.5:
+            return out
+        return _with_crc(out, signed=bool(len(out) > _FLAGS_BYTE and out[_FLAGS_BYTE] & FLAG_SIGNED))
 
     return Target(name="wire-frame", seeds=_seeds(), mutate=mutate, parse=_CODEC.decode, check=_check)
 

@@ -34,3 +34,38 @@ def test_mutated_inputs_parse_or_fail_clearly(targets, name, rng: random.Random)
         data = target.generate(rng)
     outcome = run_one(target, data)
     assert not outcome.failed, describe(data, outcome, seeds=target.seeds)
+
+
+# -- issue 30: a seeded sample of a few dozen cases per generator of tests/fuzz/fuzz_kinds.py ------------------
+_KIND_GENERATORS = ("payload-schema", "round-envelope", "config-ranges", "dataset-names", "yaml-duplicate-keys")
+_KIND_CASES = 40
+
+
+@pytest.mark.parametrize("name", _KIND_GENERATORS)
+def test_issue_30_generators_find_nothing(targets, name):
+    target = targets[name]
+    for i in range(_KIND_CASES):
+        data = target.generate(random.Random(f"ci:{name}:{i}"))
+        outcome = run_one(target, data)
+        assert not outcome.failed, describe(data, outcome, seeds=target.seeds)
+
+
+def test_wire_frame_mutator_reads_the_signed_flag_from_the_flags_byte(targets):
+    """The wire-frame mutator recomputes the CRC of a signed frame in front of its tag (flags: byte 7)."""
+    import zlib
+    import struct
+
+    from bm2cp.runtime.auth import TAG_BYTES
+
+    target = targets["wire-frame"]
+    signed = [s for s in target.seeds if s[7] & 1]
+    assert signed
+    hits = 0
+    for i in range(200):
+        rng = random.Random(f"flag:{i}")
+        seed = rng.choice(signed)
+        data = target.mutate(seed, rng, target.seeds)
+        if len(data) > 40 + TAG_BYTES and data[7] & 1:
+            body = data[:-4 - TAG_BYTES]
+            hits += struct.unpack("<I", data[-4 - TAG_BYTES:-TAG_BYTES])[0] == zlib.crc32(body)
+    assert hits > 20

@@ -43,7 +43,16 @@ class _DatasetYamlLoader(_YAML_BASE):  # type: ignore[misc, valid-type]
     and raw bytes) are decoded from their bytes without importing or calling anything; every other
     ``!!python/...`` tag is an error. Floats written without a dot (``1e-05``) are read as floats, which
     YAML 1.1 resolvers otherwise read as strings.
+
+    A mapping that holds the same key twice (two ``lidar_pose``, the same vehicle id twice under
+    ``vehicles``) is an error naming the key and both lines; PyYAML otherwise keeps the last one silently.
+    Keys a ``<<`` merge brings in may be overridden by the mapping's own keys, as YAML's merge defines.
     """
+
+    def construct_mapping(self, node: yaml.Node, deep: bool = False) -> dict:
+        if isinstance(node, yaml.MappingNode):
+            _refuse_duplicate_keys(self, node)
+        return super().construct_mapping(node, deep=deep)
 
 
 def _construct_python(loader: yaml.SafeLoader, suffix: str, node: yaml.Node) -> Any:
@@ -64,6 +73,24 @@ def _construct_python(loader: yaml.SafeLoader, suffix: str, node: yaml.Node) -> 
         raw = args[1].encode("latin-1") if isinstance(args[1], str) else args[1]
         return np.frombuffer(raw, dtype=args[0], count=1)[0].item()
     raise yaml.constructor.ConstructorError(None, None, f"refusing unsafe tag !!python/{suffix}", node.start_mark)
+
+
+def _refuse_duplicate_keys(loader: yaml.SafeLoader, node: yaml.MappingNode) -> None:
+    """ConstructorError at the second occurrence of a key among ``node``'s own keys (merge keys excluded)."""
+    seen: dict[Any, yaml.Node] = {}
+    for knode, _ in node.value:
+        if knode.tag == "tag:yaml.org,2002:merge":
+            continue
+        key = loader.construct_object(knode, deep=True)
+        try:
+            first = seen.setdefault(key, knode)
+        except TypeError:  # an unhashable key: SafeConstructor refuses it with its own message
+            continue
+        if first is not knode:
+            raise yaml.constructor.ConstructorError(
+                "while constructing a mapping", node.start_mark,
+                f"found duplicate key {short_repr(key)} (first at line {first.start_mark.line + 1})",
+                knode.start_mark)
 
 
 _DatasetYamlLoader.add_multi_constructor("tag:yaml.org,2002:python/", _construct_python)
