@@ -1,7 +1,8 @@
 """Fuzz run of every input reader (issue 15): PCD, YAML, JSON, predictions NPZ (+ scoring), safetensors weights,
 checkpoint training state and KEY=VALUE overrides; and of every generator of issue 30 (wire and gate frames,
-payload schema per kind, round envelopes, ranged config values, dataset names, duplicate YAML keys); ``--n``
-generated inputs each (default 10,000).
+payload schema per kind, round envelopes, ranged config values, dataset names, duplicate YAML keys, output /
+input path collisions, the run-folder lock, special files, signals); ``--n`` generated inputs each (default
+10,000; at most ``max_cases`` for a target that sets it: ``signals`` runs a command per case).
 
 Run: ``.venv/bin/python benchmarks/bench_fuzz.py [--n 10000] [--readers pcd,yaml] [--jobs 2] [--seed 0]``
 
@@ -58,7 +59,7 @@ def fuzz_reader(job: tuple[str, int, int, float, int]) -> dict:
         counts: Counter[str] = Counter()
         failures: dict[tuple[str, str], str] = {}
         slowest, start, cpu = 0.0, time.perf_counter(), time.process_time()
-        for i in range(n):
+        for i in range(min(n, target.max_cases) if target.max_cases else n):  # signals: a small fixed set
             data = target.generate(random.Random(f"{seed}:{name}:{i}"))
             outcome = run_one(target, data, limit_s=limit)
             counts[outcome.kind] += 1

@@ -35,11 +35,21 @@ from bm2cp.eval.frames import FrameResult, frame_result
 from bm2cp.models.agent_split import check_splittable, depth_messages, ego_output, ego_transmit
 from bm2cp.runtime.agent_process import ScenarioLinks, agent_main, model_grid_id
 from bm2cp.runtime.fleet_spec import FleetSpec
-from bm2cp.runtime.peer import Peer
+from bm2cp.runtime.peer import Peer, envelope_problem
 from bm2cp.runtime.replay import FrameLog
 from bm2cp.runtime.rounds import accept_round, send_round
 
 _HELLO_S = 300.0  # building the model and the dataset in each process, on a loaded 2-core machine
+#: The counts of a done envelope that the ego adds up (what :func:`bm2cp.runtime.rounds.send_round` sends).
+DONE_COUNTS = ("messages", "bytes", "elements", "evaluator_bytes")
+
+
+def usable_dones(dones: list[dict]) -> tuple[list[dict], int]:
+    """(the done envelopes whose counts the ego may add up, how many others there were): a done envelope
+    that lacks one of :data:`DONE_COUNTS` or that :func:`~bm2cp.runtime.peer.envelope_problem` refuses is a
+    counted ``bad_envelope``, never a ``KeyError``; its counts and depth outcomes are left out."""
+    good = [d for d in dones if envelope_problem(d) is None and all(k in d for k in DONE_COUNTS)]
+    return good, len(dones) - len(good)
 
 
 def run_fleet(spec: FleetSpec, loaded, indices: list[int], *, agents: int | None = None,
@@ -135,9 +145,10 @@ def _frames(spec, loaded, model, peer, procs, indices, on_frame):
             out, view = ego_output(model, batch, own, present, acc2.messages)
             det = model.postprocess(out, view)[0]
         compute_ms = (time.perf_counter() - start) * 1e3
-        dones = [d for got in (got1, got2) for d in got.done.values()]
+        dones, bad_dones = usable_dones([d for got in (got1, got2) for d in got.done.values()])
         results.append(_result(index, sample, det, batch, out.messages[0], own_sent, dones))
-        logs.append(_log(index, sample, sensor_s, n, live, absent, acc1, acc2, got2, dones, own_sent, compute_ms))
+        logs.append(_log(index, sample, sensor_s, n, live, absent, acc1, acc2, got2, dones, own_sent, compute_ms,
+                         bad_dones))
         if on_frame is not None:
             on_frame(k, procs)
     return results, logs
@@ -151,13 +162,18 @@ def _result(index, sample, det, batch, received, own_sent, dones) -> FrameResult
                    num_messages=own_sent.messages + sum(d["messages"] for d in dones))
 
 
-def _log(index, sample, sensor_s, n, live, absent, acc1, acc2, got2, dones, own_sent, compute_ms) -> FrameLog:
+def _log(index, sample, sensor_s, n, live, absent, acc1, acc2, got2, dones, own_sent, compute_ms,
+         bad_dones: int = 0) -> FrameLog:
     outcomes = Counter(acc1.outcomes) + Counter(acc2.outcomes)
     down = len(set(range(1, n)) - live)  # processes found dead before the tick: their messages are missing
     if down:
         outcomes["missing"] += down
+    if bad_dones:
+        outcomes["bad_envelope"] += bad_dones
+    usable = [id(d) for d in dones]
     for done in got2.done.values():  # what the collaborators made of the depth sent to them
-        outcomes.update({str(key): int(v) for key, v in done.get("depth_outcomes", {}).items()})
+        if id(done) in usable:
+            outcomes.update({str(key): int(v) for key, v in done.get("depth_outcomes", {}).items()})
     ids = [int(a.agent_id) for a in sample.agents]
     return FrameLog(
         index=int(index), scenario=str(sample.scenario), timestamp=int(sample.timestamp), sensor_s=sensor_s,

@@ -458,7 +458,8 @@ def _readers() -> dict:
 
     return {"config": read_config_file, "config-base": read_config_file, "yaml": read_yaml, "json": read_json,
             "pcd": read_pcd, "image": read_image, "key": _key, "safetensors": read_model_metadata,
-            "npz": lambda p: read_npz(p, required=["a"], max_bytes=1 << 20)}
+            "npz": lambda p: read_npz(p, required=["a"], max_bytes=1 << 20),
+            "unguarded": lambda p: open(p, "rb").read()}  # the harness's own test: a reader that blocks
 
 
 def _serve() -> None:
@@ -496,7 +497,7 @@ class _Server:
         self.proc: subprocess.Popen | None = None
         atexit.register(self.stop)
 
-    def ask(self, kind: str, path: Path) -> dict:
+    def ask(self, kind: str, path: Path, *, wall_s: float = _SPECIAL_WALL_S) -> dict:
         if self.proc is None or self.proc.poll() is not None:
             env = {**os.environ, "PYTHONPATH": str(_ROOT), "OMP_NUM_THREADS": "1"}
             self.proc = subprocess.Popen([sys.executable, __file__, "--serve"], env=env, stdin=subprocess.PIPE,
@@ -507,7 +508,7 @@ class _Server:
         self.proc.stdin.write(json.dumps({"kind": kind, "path": str(path)}).encode() + b"\n")
         self.proc.stdin.flush()
         try:
-            line = _readline(self.proc.stdout, _SPECIAL_WALL_S, f"the {kind} reader on {path.name}")
+            line = _readline(self.proc.stdout, wall_s, f"the {kind} reader on {path.name}")
         except WallTimeExceeded:
             self.stop()  # blocked: the next case gets a fresh server
             raise

@@ -14,17 +14,19 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from fuzz_core import FUZZ_SETTINGS, describe, run_one
-from fuzz_targets import BUILDERS
+from fuzz_targets import BUILDERS, CASE_TARGETS
+
+_BYTE_TARGETS = [name for name in BUILDERS if name not in CASE_TARGETS]
 
 
-@pytest.mark.parametrize("name", list(BUILDERS))
+@pytest.mark.parametrize("name", [name for name in BUILDERS if name != "signals"])
 def test_seeds_are_valid(targets, name):
     for seed in targets[name].seeds:
         outcome = run_one(targets[name], seed)
         assert outcome.kind == "ok", describe(seed, outcome)
 
 
-@pytest.mark.parametrize("name", list(BUILDERS))
+@pytest.mark.parametrize("name", _BYTE_TARGETS)
 @FUZZ_SETTINGS
 @given(rng=st.randoms(use_true_random=False))
 def test_mutated_inputs_parse_or_fail_clearly(targets, name, rng: random.Random):
@@ -37,14 +39,16 @@ def test_mutated_inputs_parse_or_fail_clearly(targets, name, rng: random.Random)
 
 
 # -- issue 30: a seeded sample of a few dozen cases per generator of tests/fuzz/fuzz_kinds.py ------------------
-_KIND_GENERATORS = ("payload-schema", "round-envelope", "config-ranges", "dataset-names", "yaml-duplicate-keys")
-_KIND_CASES = 40
+_KIND_GENERATORS = ("payload-schema", "round-envelope", "config-ranges", "dataset-names", "yaml-duplicate-keys",
+                    "output-paths", "run-lock", "special-files")
+_KIND_CASES = {"run-lock": 20}  # each run-lock case starts a few holder processes
+_CASES = 40
 
 
 @pytest.mark.parametrize("name", _KIND_GENERATORS)
 def test_issue_30_generators_find_nothing(targets, name):
     target = targets[name]
-    for i in range(_KIND_CASES):
+    for i in range(_KIND_CASES.get(name, _CASES)):
         data = target.generate(random.Random(f"ci:{name}:{i}"))
         outcome = run_one(target, data)
         assert not outcome.failed, describe(data, outcome, seeds=target.seeds)
@@ -69,3 +73,40 @@ def test_wire_frame_mutator_reads_the_signed_flag_from_the_flags_byte(targets):
             body = data[:-4 - TAG_BYTES]
             hits += struct.unpack("<I", data[-4 - TAG_BYTES:-TAG_BYTES])[0] == zlib.crc32(body)
     assert hits > 20
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(600)
+@pytest.mark.parametrize("i", range(3))
+def test_signals_generator_finds_nothing(targets, i):
+    """A handful of seeded signal cases (each runs ``bm2cp simulate --workers N`` for seconds)."""
+    target = targets["signals"]
+    data = target.generate(random.Random(f"ci:signals:{i}"))
+    outcome = run_one(target, data)
+    known = ("resource_tracker", "SemLock", "still running")
+    if outcome.failed and any(k in outcome.detail for k in known):
+        # Known and open (issue 30): the signal handler's stop of every descendant also kills multiprocessing's
+        # resource tracker and pool workers that hold a queue's lock; the relaunched tracker then prints
+        # tracebacks, and sparing it lets multiprocessing.Pool.terminate() wait forever on that lock instead.
+        pytest.xfail(f"known: {outcome.detail[:200]}")
+    assert not outcome.failed, describe(data, outcome, seeds=target.seeds)
+
+
+def test_special_files_harness_catches_a_reader_that_blocks(tmp_path):
+    """The special-files harness's wall-clock limit: a reader blocked opening a FIFO is reported, not waited on."""
+    import os
+    import time
+
+    import fuzz_os
+
+    fifo = tmp_path / "blocks.fifo"
+    os.mkfifo(fifo)
+    server = fuzz_os._Server()
+    try:
+        start = time.monotonic()
+        with pytest.raises(fuzz_os.WallTimeExceeded):
+            server.ask("unguarded", fifo, wall_s=2.0)
+        assert time.monotonic() - start < 120
+        assert server.ask("unguarded", tmp_path.parent)["status"] == "crash"  # a fresh server answers
+    finally:
+        server.stop()

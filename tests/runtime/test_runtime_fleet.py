@@ -98,3 +98,22 @@ def test_fleet_spec_round_trips_through_json():
     assert FleetSpec.from_json(spec.to_json()) == spec
     unlimited = FleetSpec(path="r")
     assert FleetSpec.from_json(unlimited.to_json()) == unlimited
+
+
+def test_a_done_envelope_without_its_counts_is_a_counted_bad_envelope_not_a_key_error():
+    """The ego adds up the collaborators' done counts (issue 30): one that lacks them is counted, not raised on."""
+    from types import SimpleNamespace
+
+    from bm2cp.runtime.peer import Collected
+    from bm2cp.runtime.rounds import Accepted, Sent
+
+    good = {"type": "done", "frame": 0, "round": 2, "from": 1, "messages": 2, "lost": 0, "bytes": 300,
+            "elements": 40, "evaluator_bytes": 160, "lost_to": [], "depth_outcomes": {"delivered": 3}}
+    bare = {"type": "done", "frame": 0, "round": 2, "from": 2, "depth_outcomes": {"delivered": 5}}
+    usable, bad = fleet.usable_dones([good, bare, {**good, "from": 3, "elements": -1}])
+    assert usable == [good] and bad == 2
+    sample = SimpleNamespace(scenario="s", timestamp=0, agents=[SimpleNamespace(agent_id=i) for i in range(3)])
+    log = fleet._log(0, sample, 0.0, 3, {0, 1, 2}, set(), Accepted(), Accepted(),
+                     Collected(done={1: good, 2: bare}), usable, Sent(), 1.0, bad)
+    assert log.outcomes == {"bad_envelope": 2, "delivered": 3}
+    assert log.messages == 2 and log.bytes_on_wire == 300 and log.evaluator_bytes == 160
