@@ -7,6 +7,11 @@ construction and the next process simply takes it over; no pid has to be checked
 the owner's pid, only to name it in the refusal. The file itself is never deleted: unlinking a locked file
 would let a second process lock a new file of the same name while a third still holds the old one.
 
+A forked child (a data-loader worker, a ``fork`` multiprocessing child) inherits the descriptor, and a flock
+lives as long as any descriptor of it: a worker that outlives its killed trainer by a moment would keep the run
+locked. Every forked child therefore closes its inherited copies first (``os.register_at_fork``); the parent's
+lock is untouched, since only the last descriptor's close releases a flock.
+
 Under ``torchrun`` only rank 0 takes the lock (the other ranks of the same run share the folder by design;
 when rank 0 refuses and exits, torchrun ends the other ranks).
 """
@@ -21,6 +26,21 @@ from pathlib import Path
 from bm2cp.errors import BM2CPError
 
 LOCK_FILE = ".bm2cp-run.lock"
+
+#: Descriptors of the locks this process holds; a forked child closes its copies (module docstring).
+_HELD: set[int] = set()
+
+
+def _close_held_in_child() -> None:
+    for fd in list(_HELD):
+        try:
+            os.close(fd)
+        except OSError:
+            pass
+    _HELD.clear()
+
+
+os.register_at_fork(after_in_child=_close_held_in_child)
 
 
 class RunFolderLocked(BM2CPError):
@@ -58,11 +78,15 @@ class RunFolderLock:
         os.ftruncate(fd, 0)
         os.write(fd, f"{os.getpid()}\n".encode())
         self._fd = fd
+        _HELD.add(fd)
         return self
 
     def release(self) -> None:
         if self._fd is not None:
             fd, self._fd = self._fd, None
+            if fd not in _HELD:  # a forked child's copy, closed at the fork: the lock is the parent's
+                return
+            _HELD.discard(fd)
             try:
                 fcntl.flock(fd, fcntl.LOCK_UN)
             finally:

@@ -121,3 +121,45 @@ def test_the_lock_is_released_when_training_fails(tmp_path):
         train(tiny_config(), run_dir=run, factory=broken)
     with RunFolderLock(run):
         pass
+
+
+def test_a_forked_child_does_not_keep_a_killed_owners_lock(tmp_path):
+    """A data-loader worker forked by the trainer inherits the lock's descriptor; once the trainer is killed the
+    lock must be free at once, even while the worker still lives."""
+    script = textwrap.dedent(f"""
+        import os, signal, sys, time
+        from bm2cp.engine.run_lock import RunFolderLock
+        RunFolderLock({str(tmp_path)!r}).acquire()
+        child = os.fork()
+        if child == 0:
+            time.sleep(20)
+            os._exit(0)
+        print(child, flush=True)
+        os.kill(os.getpid(), signal.SIGKILL)
+    """)
+    proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == -signal.SIGKILL
+    child = int(proc.stdout.split()[0])
+    try:
+        os.kill(child, 0)  # the forked child still lives ...
+        with RunFolderLock(tmp_path) as lock:  # ... and the lock is free
+            assert lock.held
+    finally:
+        try:
+            os.kill(child, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+
+
+def test_a_forked_childs_release_leaves_the_parents_lock(tmp_path):
+    lock = RunFolderLock(tmp_path).acquire()
+    try:
+        child = os.fork()
+        if child == 0:
+            lock.release()  # its copy was closed at the fork: nothing to release
+            os._exit(0)
+        os.waitpid(child, 0)
+        with pytest.raises(RunFolderLocked):
+            RunFolderLock(tmp_path).acquire()
+    finally:
+        lock.release()
