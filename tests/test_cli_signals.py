@@ -131,6 +131,9 @@ def test_stop_descendants_ends_a_tree_and_the_context_restores_handlers():
         stopped = stop_descendants(grace_s=2.0)
         assert set(tree) <= set(stopped)
         child.wait(timeout=5)
+        deadline = time.monotonic() + 5  # a SIGKILL is delivered when the process next runs: on a busy CPU, later
+        while _alive(tree) and time.monotonic() < deadline:
+            time.sleep(0.05)
         assert _alive(tree) == []
     finally:
         if child.poll() is None:
