@@ -44,6 +44,17 @@ def non_negative_int(text: str) -> int:
     return value
 
 
+def add_scoring_arguments(parser: argparse.ArgumentParser) -> None:
+    """``--iou T ...`` and ``--per-frame-order``: how a predictions file is scored (``score``, ``compare``)."""
+    from bm2cp.eval.evaluator import DEFAULT_IOU_THRESHOLDS
+
+    parser.add_argument("--iou", type=iou_threshold, nargs="+", default=list(DEFAULT_IOU_THRESHOLDS), metavar="T",
+                        help="BEV IoU thresholds (default: 0.3 0.5 0.7)")
+    parser.add_argument("--per-frame-order", action="store_true",
+                        help="rank detections in per-frame concatenation order, as the older code did "
+                        "(default: global score order)")
+
+
 def add_bootstrap_arguments(parser: argparse.ArgumentParser) -> None:
     """``--bootstrap N`` and ``--bootstrap-seed S``: the replicates and seed of AP's bootstrap intervals over
     scenes (bm2cp.eval.bootstrap)."""

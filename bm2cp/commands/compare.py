@@ -19,10 +19,10 @@ import math
 from pathlib import Path
 from typing import Any
 
-from bm2cp.commands.arguments import add_bootstrap_arguments, iou_threshold
+from bm2cp.commands.arguments import add_bootstrap_arguments, add_scoring_arguments
 from bm2cp.data.io import write_json, write_yaml
 from bm2cp.eval.bootstrap import APDifference, ap_difference
-from bm2cp.eval.evaluator import DEFAULT_IOU_THRESHOLDS, EvalResult, process_frames
+from bm2cp.eval.evaluator import EvalResult, process_frames
 from bm2cp.eval.pairing import pair_predictions
 from bm2cp.eval.predictions import load_predictions
 from bm2cp.eval.report import check_result_path
@@ -35,11 +35,7 @@ HELP = "compare two predictions files on the same frames: AP difference with a p
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("a", type=Path, metavar="A", help="first predictions file (.npz)")
     parser.add_argument("b", type=Path, metavar="B", help="second predictions file (.npz), on the same frames")
-    parser.add_argument("--iou", type=iou_threshold, nargs="+", default=list(DEFAULT_IOU_THRESHOLDS), metavar="T",
-                        help="BEV IoU thresholds (default: 0.3 0.5 0.7)")
-    parser.add_argument("--per-frame-order", action="store_true",
-                        help="rank detections in per-frame concatenation order, as the older code did "
-                        "(default: global score order)")
+    add_scoring_arguments(parser)
     add_bootstrap_arguments(parser)
     parser.add_argument("--out", type=Path, default=None, metavar="RESULT",
                         help="also write the comparison to this .yaml/.yml/.json file")

@@ -18,9 +18,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from bm2cp.commands.arguments import add_bootstrap_arguments, iou_threshold
+from bm2cp.commands.arguments import add_bootstrap_arguments, add_scoring_arguments
 from bm2cp.eval.bootstrap import ap_intervals
-from bm2cp.eval.evaluator import DEFAULT_IOU_THRESHOLDS, process_frames
+from bm2cp.eval.evaluator import process_frames
 from bm2cp.eval.predictions import load_predictions
 from bm2cp.eval.report import check_result_path, format_table, write_result
 from bm2cp.eval.scenes import prediction_units
@@ -32,11 +32,7 @@ HELP = "recompute AP at BEV IoU thresholds from a predictions file"
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("file", type=Path, metavar="FILE", help="predictions file (.npz)")
-    parser.add_argument("--iou", type=iou_threshold, nargs="+", default=list(DEFAULT_IOU_THRESHOLDS), metavar="T",
-                        help="BEV IoU thresholds (default: 0.3 0.5 0.7)")
-    parser.add_argument("--per-frame-order", action="store_true",
-                        help="rank detections in per-frame concatenation order, as the older code did "
-                        "(default: global score order)")
+    add_scoring_arguments(parser)
     add_bootstrap_arguments(parser)
     parser.add_argument("--out", type=Path, default=None, metavar="RESULT",
                         help="also write the result to this .yaml/.yml/.json file")
