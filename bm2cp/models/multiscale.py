@@ -46,6 +46,11 @@ Choices (where the releases and the paper say nothing, or differ from this packa
   attention it is not the identity on one agent); ``features`` reads the raw levels (the releases' maps).
   BM2CP's learned importance head reads the agent's own full map (deblocks, concat, shrink), the map the
   single-scale model gives it.
+- The sender's scoring is a side pass (:func:`~bm2cp.models.norm_stats.frozen_running_stats`): its levels 1..L-1
+  (unless the shortcut sends them), its decode and its fused-alone maps normalise with the batch in training
+  but leave the BatchNorm running statistics to the receiver's detection path, the only maps the statistics
+  normalise at evaluation. (Tracked on both, the deblocks' statistics averaged BM2CP's raw unfused maps with the
+  fused ones, and evaluation normalised the head's input with that mix.) The releases track both.
 - The ego's levels are recomputed on the ego side from its own level 0 (it needs no link to itself): the same
   values as its full map's levels. BatchNorm of stages 1..L-1 then sees, in training, the egos' maps and the
   received (masked) maps: what the receiver computes on.
@@ -59,6 +64,7 @@ Choices (where the releases and the paper say nothing, or differ from this packa
 from __future__ import annotations
 
 import math
+from contextlib import nullcontext
 from dataclasses import replace
 from typing import TYPE_CHECKING, Callable, Sequence
 
@@ -75,6 +81,7 @@ from bm2cp.models.comm.levels import carry_level0, upper_level_messages
 from bm2cp.models.comm.message import Message
 from bm2cp.models.fusion.collab import fused_features
 from bm2cp.models.fusion.warp import warp_bev, warp_cells
+from bm2cp.models.norm_stats import frozen_running_stats
 from bm2cp.models.parts import (
     AgentContext, AgentFeatures, BEVGridSpec, CollabFusion, Communication, LevelMaps, ModelOutput, sample_offsets,
 )
@@ -274,17 +281,20 @@ class MultiScaleFeatureFusion(Collaboration):
         raw_full = comm_part.reads_maps or (scores_head and self.confidence_input == "features")
         levels = [x0]
         if raw_full or scores_head or self.shortcut:
-            levels += backbone.stage_maps(x0, first=1)
-        full = backbone.decode_levels(levels) if raw_full else None
-        agent_head, confidence = None, None
-        if scores_head:
-            if self.confidence_input == "features":
-                maps = full
-            else:  # the constructor refuses a fusion that needs context here, as FeatureFusion does
-                no_rsu = torch.zeros(x0.shape[0], dtype=torch.bool, device=x0.device)
-                maps = backbone.decode_levels(self.fusion.alone(levels, is_infrastructure=no_rsu))
-            agent_head = detector.head(maps, level0.grid)
-            confidence = agent_head.confidence()
+            # levels 1.. of the sender's unmasked map: sent by the shortcut, else only scored (a side pass)
+            with nullcontext() if self.shortcut else frozen_running_stats(backbone.stages):
+                levels += backbone.stage_maps(x0, first=1)
+        with frozen_running_stats(backbone), frozen_running_stats(self.fusion):  # scoring only: a side pass
+            full = backbone.decode_levels(levels) if raw_full else None
+            agent_head, confidence = None, None
+            if scores_head:
+                if self.confidence_input == "features":
+                    maps = full
+                else:  # the constructor refuses a fusion that needs context here, as FeatureFusion does
+                    no_rsu = torch.zeros(x0.shape[0], dtype=torch.bool, device=x0.device)
+                    maps = backbone.decode_levels(self.fusion.alone(levels, is_infrastructure=no_rsu))
+                agent_head = detector.head(maps, level0.grid)
+                confidence = agent_head.confidence()
         scored = replace(level0, bev=full) if comm_part.reads_maps else level0
         comm = comm_part(scored, record_len=batch.record_len, to_ego=batch.to_ego, confidence=confidence)
         sent = comm.messages if scored is level0 else carry_level0(comm.messages, x0, batch.record_len)

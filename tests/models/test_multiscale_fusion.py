@@ -377,3 +377,35 @@ def test_agents_computed_alone_send_and_detect_what_the_joint_forward_does(name)
         torch.testing.assert_close(g.values, e.values, rtol=1e-5, atol=1e-5)
     torch.testing.assert_close(out.head.cls_logits, joint_out.head.cls_logits, rtol=1e-4, atol=1e-4)
     torch.testing.assert_close(out.head.box_reg, joint_out.head.box_reg, rtol=1e-4, atol=1e-4)
+
+
+# --------------------------------------------------------------------------------------- BatchNorm statistics
+@pytest.mark.parametrize("name", ["bm2cp", "where2comm"])
+def test_sender_side_pass_leaves_running_statistics_to_the_detection_path(name):
+    """The sender's own decode (BM2CP's importance map, Where2comm's confidence) is a side pass: a training
+    forward moves the deblocks' and the upper stages' BatchNorm statistics once, by the receiver's decode, to
+    exactly what that decode alone gives (:mod:`bm2cp.models.norm_stats`)."""
+    base = merge_params(BM2CP_TINY, {"backbone": {"shrink_channels": 24}}) if name == "bm2cp" else TINY
+    batch = bm2cp_testkit.make_batch(record_len=(3,), num_points=800, seed=7) if name == "bm2cp" else agents_batch(3)
+    model = _ms(name, base=base).train()
+    bns = [m for part in [*model.backbone.deblocks, *model.backbone.stages[1:]] for m in part.modules()
+           if isinstance(m, torch.nn.BatchNorm2d)]
+    counts = [int(bn.num_batches_tracked) for bn in bns]
+    captured = {}
+    decode = model.backbone.decode_levels
+
+    def spy(levels):
+        captured["levels"] = [x.detach().clone() for x in levels]  # the last call: the receiver's
+        return decode(levels)
+
+    model.backbone.decode_levels = spy
+    model(batch)
+    assert [int(bn.num_batches_tracked) for bn in bns] == [c + 1 for c in counts]
+    # the deblocks' statistics are those of the receiver's decode alone, run on a fresh copy
+    ref = _ms(name, base=base).train()
+    with torch.no_grad():
+        ref.backbone.decode_levels(captured["levels"])
+    for got, want in zip(model.backbone.deblocks.modules(), ref.backbone.deblocks.modules()):
+        if isinstance(got, torch.nn.BatchNorm2d):
+            torch.testing.assert_close(got.running_mean, want.running_mean, rtol=0, atol=1e-6)
+            torch.testing.assert_close(got.running_var, want.running_var, rtol=0, atol=1e-6)
