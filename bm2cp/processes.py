@@ -85,12 +85,28 @@ def descendants(pid: int | None = None) -> list[int]:
     return found
 
 
+#: ``multiprocessing``'s own helper processes (a spawn or forkserver start method starts them), by their command line.
+_HELPERS = (b"multiprocessing.resource_tracker", b"multiprocessing.forkserver")
+
+
+def _is_mp_helper(pid: int) -> bool:
+    """Whether ``pid`` is a ``multiprocessing`` resource tracker or fork server (from ``/proc``)."""
+    try:
+        with open(f"/proc/{pid}/cmdline", "rb") as fh:  # a kernel file, not input
+            cmdline = fh.read(4096)
+    except OSError:
+        return False
+    return any(h in cmdline for h in _HELPERS)
+
+
 def stop_descendants(grace_s: float = GRACE_S) -> list[int]:
     """SIGTERM to every descendant, then SIGKILL to those alive after ``grace_s``; returns the pids stopped.
 
     Exited children are left for their owners to collect (``multiprocessing`` joins them); a zombie counts as
-    gone."""
-    targets = descendants()
+    gone. ``multiprocessing``'s resource tracker and fork server are spared: they end by themselves when this
+    process exits (their pipe closes), and the tracker must outlive the pool's clean-up, which unregisters its
+    semaphores there (a tracker killed first is relaunched empty and prints a KeyError per semaphore)."""
+    targets = [pid for pid in descendants() if not _is_mp_helper(pid)]
     for pid in targets:
         with contextlib.suppress(ProcessLookupError, PermissionError):
             os.kill(pid, signal.SIGTERM)
@@ -100,7 +116,7 @@ def stop_descendants(grace_s: float = GRACE_S) -> list[int]:
         if not alive:
             break
         time.sleep(0.05)
-    for pid in set(descendants()) | (set(targets) & set(_parents())):
+    for pid in {p for p in descendants() if not _is_mp_helper(p)} | (set(targets) & set(_parents())):
         with contextlib.suppress(ProcessLookupError, PermissionError):
             os.kill(pid, signal.SIGKILL)
     return targets

@@ -116,15 +116,21 @@ def test_sigterm_on_replay_with_agent_processes_leaves_no_agent(dataset, tmp_pat
 
 
 def test_stop_descendants_ends_a_tree_and_the_context_restores_handlers():
+    """Every descendant is stopped but multiprocessing's resource tracker, which must outlive the clean-up of
+    the semaphores registered with it (killed, it is relaunched empty and prints a KeyError for each)."""
+    from multiprocessing import resource_tracker
+
+    resource_tracker.ensure_running()
+    tracker = resource_tracker._resource_tracker._pid  # noqa: SLF001 - the only handle on it
     before = signal.getsignal(signal.SIGTERM)
     child = subprocess.Popen([sys.executable, "-c", "import subprocess, sys, time; "
                               "subprocess.Popen([sys.executable, '-c', 'import time; time.sleep(60)']); time.sleep(60)"])
     try:
         deadline = time.monotonic() + 30
-        while len(descendants()) < 2 and time.monotonic() < deadline:
+        while len(set(descendants()) - {tracker}) < 2 and time.monotonic() < deadline:
             time.sleep(0.05)
-        tree = descendants()
-        assert child.pid in tree and len(tree) >= 2
+        tree = [pid for pid in descendants() if pid != tracker]
+        assert child.pid in tree and len(tree) >= 2 and tracker in descendants()
         with ending_children_on_signals():
             assert signal.getsignal(signal.SIGTERM) is not before
         assert signal.getsignal(signal.SIGTERM) is before
@@ -135,6 +141,7 @@ def test_stop_descendants_ends_a_tree_and_the_context_restores_handlers():
         while _alive(tree) and time.monotonic() < deadline:
             time.sleep(0.05)
         assert _alive(tree) == []
+        assert tracker not in stopped and _alive([tracker]) == [tracker]
     finally:
         if child.poll() is None:
             child.kill()

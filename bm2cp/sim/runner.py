@@ -1,4 +1,4 @@
-"""Running many scenarios: process pool, shards, progress bar, resume, and the dataset writers.
+"""Running many scenarios: worker processes, shards, progress bar, resume, and the dataset writers.
 
 Progress is recorded in ``<out>/.simulate/``: ``config.yaml`` (the resolved preset; a resumed run must use the
 same one) and one ``<split>/<scenario>.done`` marker per finished scenario, written only after every file of
@@ -12,9 +12,12 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import queue as queue_mod
+import signal
 import traceback
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Iterator
 
 import yaml
 from tqdm import tqdm
@@ -93,6 +96,17 @@ def _opv2v_job(args: tuple[SimConfig, ScenarioSpec, str], on_frame=None) -> tupl
     return spec.name, n
 
 
+def _opv2v_worker(jobs: list[tuple[SimConfig, ScenarioSpec, str]], queue) -> None:
+    """A worker process: writes its OPV2V scenarios itself and reports each one's frame count."""
+    try:
+        for job in jobs:
+            name, n = _opv2v_job(job)
+            queue.put(("done", name, n))
+    except Exception:  # report to the parent, which owns the exit code
+        queue.put(("error", None, traceback.format_exc()))
+    queue.put(("exit", None, None))
+
+
 def _dair_worker(cfg: SimConfig, specs: list[ScenarioSpec], queue) -> None:
     try:
         for spec in specs:
@@ -121,10 +135,8 @@ def run_plan(*, cfg: SimConfig, plan: RunPlan, out: str | Path, workers: int = 1
             for job in jobs:
                 frames += _opv2v_job(job, on_frame=lambda: bar.update(1))[1]
         else:
-            with mp.get_context("spawn").Pool(workers) as pool:
-                for _, n in pool.imap_unordered(_opv2v_job, jobs):
-                    frames += n
-                    bar.update(n)
+            frames = _run_workers(_opv2v_worker, [(jobs[w::workers],) for w in range(workers)],
+                                  lambda kind, name, n: bar.update(n) if kind == "done" else None)
     else:
         frames = _run_dair(cfg, todo, out, workers, bar)
     bar.close()
@@ -136,33 +148,76 @@ def _run_dair(cfg: SimConfig, todo: list[ScenarioSpec], out: Path, workers: int,
 
     by_name = {s.name: s for s in todo}
     writer = DAIRWriter(out)
-    frames = 0
+
+    def on_message(kind: str, name, frame) -> None:
+        if kind == "frame":
+            writer.write_frame(frame)
+            bar.update(1)
+        elif kind == "done":
+            writer.close()  # the index now lists every frame of this scenario
+            _mark_done(out, by_name[name])
+
+    return _run_workers(_dair_worker, [(cfg, todo[w::workers]) for w in range(workers)], on_message)
+
+
+@contextmanager
+def _sigint_blocked() -> Iterator[None]:
+    """SIGINT blocked in this thread within the block (a no-op where the platform has no signal masks); a child
+    started here inherits the blocked mask across its exec, so it cannot be interrupted before
+    :func:`_worker_main` ignores the signal."""
+    if not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+def _worker_main(target, *args) -> None:
+    """A worker process: SIGINT ignored (the parent owns Ctrl-C and stops its workers itself, bm2cp.processes),
+    then ``target(*args)``."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if hasattr(signal, "pthread_sigmask"):
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+    target(*args)
+
+
+def _run_workers(target, args: list[tuple], on_message) -> int:
+    """Run ``target(*a, queue)`` in one spawned process per ``a`` of ``args``; pass each ``(kind, name, value)``
+    message but ``exit`` / ``error`` to ``on_message`` in this process; returns the frames reported (``frame``
+    messages count one, a ``done`` message its value where that is a frame count).
+
+    Plain processes and one queue, not ``multiprocessing.Pool``: a signal stops every worker at once
+    (:mod:`bm2cp.processes`), and a Pool whose workers died holding its task queue's lock waits for that lock
+    forever in its clean-up; here the parent only joins with a timeout and terminates what is left.
+    """
     ctx = mp.get_context("spawn")
     queue = ctx.Queue(maxsize=8)
-    procs = [ctx.Process(target=_dair_worker, args=(cfg, todo[w::workers], queue), daemon=True)
-             for w in range(workers)]
-    for p in procs:
-        p.start()
-    alive = len(procs)
+    procs = [ctx.Process(target=_worker_main, args=(target, *a, queue), daemon=True) for a in args]
+    with _sigint_blocked():  # a Ctrl-C to the whole group is the parent's to handle, even during a worker's start
+        for p in procs:
+            p.start()
+    alive, frames = len(procs), 0
     try:
         while alive:
             try:
-                kind, name, frame = queue.get(timeout=10.0)
+                kind, name, value = queue.get(timeout=10.0)
             except queue_mod.Empty:
                 if not any(p.is_alive() for p in procs):
                     raise RuntimeError("simulator workers exited without finishing") from None
                 continue
             if kind == "error":
-                raise RuntimeError(f"a simulator worker failed:\n{frame}")
-            if kind == "frame":
-                writer.write_frame(frame)
-                frames += 1
-                bar.update(1)
-            elif kind == "done":
-                writer.close()  # the index now lists every frame of this scenario
-                _mark_done(out, by_name[name])
-            else:
+                raise RuntimeError(f"a simulator worker failed:\n{value}")
+            if kind == "exit":
                 alive -= 1
+                continue
+            if kind == "frame":
+                frames += 1
+            elif kind == "done" and isinstance(value, int):
+                frames += value
+            on_message(kind, name, value)
     finally:
         for p in procs:
             p.join(timeout=1.0)

@@ -83,13 +83,24 @@ def test_signals_generator_finds_nothing(targets, i):
     target = targets["signals"]
     data = target.generate(random.Random(f"ci:signals:{i}"))
     outcome = run_one(target, data)
-    known = ("resource_tracker", "SemLock", "still running")
-    if outcome.failed and any(k in outcome.detail for k in known):
-        # Known and open (issue 30): the signal handler's stop of every descendant also kills multiprocessing's
-        # resource tracker and pool workers that hold a queue's lock; the relaunched tracker then prints
-        # tracebacks, and sparing it lets multiprocessing.Pool.terminate() wait forever on that lock instead.
-        pytest.xfail(f"known: {outcome.detail[:200]}")
     assert not outcome.failed, describe(data, outcome, seeds=target.seeds)
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(600)
+@pytest.mark.parametrize("case", [
+    # the spawned workers' start: a Ctrl-C to the whole group used to print their KeyboardInterrupt tracebacks
+    {"delay_s": 0.0, "format": "opv2v", "signal": "SIGINT", "to": "group", "workers": 3},
+    # the signal handler used to kill multiprocessing's resource tracker too: its relaunch printed KeyErrors
+    {"delay_s": 1.5, "format": "opv2v", "signal": "SIGTERM", "to": "process", "workers": 2},
+    {"delay_s": 0.3, "format": "dair", "signal": "SIGINT", "to": "group", "workers": 2},
+])
+def test_signal_cases_once_failing(targets, case):
+    import json
+
+    data = json.dumps(case, sort_keys=True).encode()
+    outcome = run_one(targets["signals"], data)
+    assert not outcome.failed, describe(data, outcome, seeds=targets["signals"].seeds)
 
 
 def test_special_files_harness_catches_a_reader_that_blocks(tmp_path):
