@@ -5,6 +5,9 @@
 #   experiments/lite48.sh data  DATA_ROOT                       # dair-lite-48, dair-lite-48-opv2v, opv2v-lite-48
 #   experiments/lite48.sh train DATA RUNS "LANE1 METHODS" ["LANE2 METHODS"]   # e.g. ... "bm2cp-dair no_fusion-dair"
 #   experiments/lite48.sh eval  DATA RUNS RESULTS "METHODS"     # test split + predictions; bm2cp: sweeps + probes
+#   Table 3 (ablations, multi-scale BM2CP, 6 epochs): METHOD table3/VARIANT, e.g. train ... "table3/bm2cp
+#   table3/bm2cp_modal_equal table3/bm2cp_modal_none" "table3/bm2cp_depth_none table3/bm2cp_depth_ego
+#   table3/bm2cp_collab_max table3/bm2cp_collab_concat", then eval ... RESULTS "table3/bm2cp ..."
 #
 # data: dair-lite-48-opv2v is dair-lite-48's validate and test scenes again (same seed, same worlds) in the OPV2V
 # layout, which carries the simulator's depth images (the DAIR layout has none): the camera-parts probe measures
@@ -38,6 +41,10 @@ case $cmd in
         case $m in  # bm2cp_dropout[-dair]: lite-bm2cp[-dair] with sensor drop-out 0.1 / 0.1 (Table 2's second half)
           bm2cp_dropout*) experiment=lite-bm2cp${m#bm2cp_dropout}
             extra=(data.sensor_dropout.lidar_prob=0.1 data.sensor_dropout.camera_prob=0.1) ;;
+          table3/*)  # Table 3 on dair-lite: a registered variant (bm2cp, bm2cp_modal_equal, ...) of the multi-scale
+            # BM2CP at a common 6-epoch schedule (lite_report.py's ABLATIONS)
+            experiment=lite-bm2cp-ms-dair extra=("model.name=${m#table3/}" optim.epochs=6)
+            mkdir -p "$runs/table3" ;;
         esac
         echo "$(date -u +%FT%TZ) start $m commit $(git rev-parse --short HEAD) data $data" >> "$runs/RUNS.md"
         $BM2CP train "$experiment" "data.root=$data" data.num_workers=0 run.progress=false "${extra[@]}" \
@@ -52,6 +59,7 @@ case $cmd in
     data=$1 runs=$2 out=$3 methods=$4
     mkdir -p "$out"
     for m in $methods; do
+      mkdir -p "$(dirname "$out/$m")"
       [ -f "$out/$m.yaml" ] || $BM2CP eval "$runs/$m" "data.root=$data" --split test \
         --save-predictions "$out/$m.npz" --out "$out/$m.yaml" > "$out/$m.eval.log" 2>&1
       case $m in
