@@ -46,11 +46,13 @@ Choices (where the releases and the paper say nothing, or differ from this packa
   attention it is not the identity on one agent); ``features`` reads the raw levels (the releases' maps).
   BM2CP's learned importance head reads the agent's own full map (deblocks, concat, shrink), the map the
   single-scale model gives it.
-- The sender's scoring is a side pass (:func:`~bm2cp.models.norm_stats.frozen_running_stats`): its levels 1..L-1
-  (unless the shortcut sends them), its decode and its fused-alone maps normalise with the batch in training
-  but leave the BatchNorm running statistics to the receiver's detection path, the only maps the statistics
-  normalise at evaluation. (Tracked on both, the deblocks' statistics averaged BM2CP's raw unfused maps with the
-  fused ones, and evaluation normalised the head's input with that mix.) The releases track both.
+- The sender's scoring is a side pass (:func:`~bm2cp.models.norm_stats.evaluation_statistics`): its levels
+  1..L-1 (unless the shortcut sends them), its decode and its fused-alone maps are normalised by the BatchNorm
+  running statistics of the receiver's detection path, without updating them, in training as at evaluation.
+  Tracked on both passes, the deblocks' statistics averaged BM2CP's raw unfused maps with the fused ones, and
+  evaluation normalised the head's input with that mix; normalised by the batch in training but by the running
+  statistics at evaluation, the importance head read at evaluation maps it was not trained on and lost its
+  calibration. The releases track both passes.
 - The ego's levels are recomputed on the ego side from its own level 0 (it needs no link to itself): the same
   values as its full map's levels. BatchNorm of stages 1..L-1 then sees, in training, the egos' maps and the
   received (masked) maps: what the receiver computes on.
@@ -81,7 +83,7 @@ from bm2cp.models.comm.levels import carry_level0, upper_level_messages
 from bm2cp.models.comm.message import Message
 from bm2cp.models.fusion.collab import fused_features
 from bm2cp.models.fusion.warp import warp_bev, warp_cells
-from bm2cp.models.norm_stats import frozen_running_stats
+from bm2cp.models.norm_stats import evaluation_statistics
 from bm2cp.models.parts import (
     AgentContext, AgentFeatures, BEVGridSpec, CollabFusion, Communication, LevelMaps, ModelOutput, sample_offsets,
 )
@@ -282,9 +284,9 @@ class MultiScaleFeatureFusion(Collaboration):
         levels = [x0]
         if raw_full or scores_head or self.shortcut:
             # levels 1.. of the sender's unmasked map: sent by the shortcut, else only scored (a side pass)
-            with nullcontext() if self.shortcut else frozen_running_stats(backbone.stages):
+            with nullcontext() if self.shortcut else evaluation_statistics(backbone.stages):
                 levels += backbone.stage_maps(x0, first=1)
-        with frozen_running_stats(backbone), frozen_running_stats(self.fusion):  # scoring only: a side pass
+        with evaluation_statistics(backbone), evaluation_statistics(self.fusion):  # scoring only: a side pass
             full = backbone.decode_levels(levels) if raw_full else None
             agent_head, confidence = None, None
             if scores_head:

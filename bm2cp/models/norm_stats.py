@@ -1,14 +1,20 @@
-"""Side passes through normalisation layers that must not move their running statistics.
+"""Side passes through normalisation layers: normalised by the running statistics, in training as at evaluation.
 
 A BatchNorm layer in training mode normalises with the batch's statistics and folds them into its running
-statistics, which evaluation then normalises with. When a module is run twice in one training step on inputs
+statistics, which evaluation then normalises with. A module that is run twice in one training step on inputs
 of different distributions (the multi-scale sender decodes its own raw levels to score them, the receiver
-decodes the fused levels the head reads, :mod:`bm2cp.models.multiscale`), the running statistics average the
-two, and at evaluation the detection path is normalised with a mix it never had: measured on BM2CP's
-multi-scale model, re-estimating the deblocks' statistics from the detection path alone moved AP@0.7 on
-validation by several points (``experiments/bn_recalibration_probe.py``). :func:`frozen_running_stats` marks the
-side pass: inside it, every BatchNorm layer of the module still normalises as its mode says (batch statistics
-in training, running ones at evaluation) and gradients flow as before, but no running statistic changes.
+decodes the fused levels the head reads, :mod:`bm2cp.models.multiscale`) meets two problems:
+
+- tracked on both, the running statistics average the two distributions, and at evaluation the detection path
+  is normalised with a mix it never had in training;
+- left to batch statistics in training but running ones at evaluation, the side pass's output at evaluation is
+  not what its consumer was trained on (BM2CP's importance head lost its calibration that way).
+
+:func:`evaluation_statistics` marks the side pass: inside it every BatchNorm layer of the module normalises with
+its running statistics (those of the main pass) and does not update them, in training as at evaluation, so the
+side pass computes in training exactly what it computes at evaluation. Gradients still flow through it to the
+layers' weights. ``experiments/bn_recalibration_probe.py`` and ``experiments/comm_cells.py`` measure both effects
+on a trained model.
 """
 
 from __future__ import annotations
@@ -20,21 +26,15 @@ from torch import nn
 
 
 @contextmanager
-def frozen_running_stats(module: nn.Module) -> Iterator[None]:
-    """Within the block, the BatchNorm layers of ``module`` leave their running statistics (mean, variance and
-    the batch count) as they are; their outputs and gradients are unchanged. Restored on exit, also on error.
-
-    Mechanism: momentum 0 (``running = (1 - 0) * running + 0 * batch``), and the batch counter put back, so that a
-    layer with ``momentum=None`` (cumulative average) is frozen too.
-    """
+def evaluation_statistics(module: nn.Module) -> Iterator[None]:
+    """Within the block, the BatchNorm layers of ``module`` run in evaluation mode: normalised by their running
+    statistics, which stay as they are. Their modes are restored on exit, also on error; other layers keep
+    theirs."""
     layers = [m for m in module.modules() if isinstance(m, nn.modules.batchnorm._BatchNorm) and m.training]
-    saved = [(m.momentum, None if m.num_batches_tracked is None else m.num_batches_tracked.clone()) for m in layers]
     for m in layers:
-        m.momentum = 0.0
+        m.eval()
     try:
         yield
     finally:
-        for m, (momentum, count) in zip(layers, saved):
-            m.momentum = momentum
-            if count is not None:
-                m.num_batches_tracked.copy_(count)
+        for m in layers:
+            m.train()
