@@ -108,3 +108,19 @@ def test_visualize_writes_pictures(tmp_path, make_tiny_cfg, split):
     bev = read_image(pics / "bev.png")
     assert bev.shape == (1000, 1000, 3) and (bev.reshape(-1, 3).max(axis=1) > 100).mean() > 0.005
     assert np.asarray(bev).std() > 5
+
+
+def test_opv2v_workers_write_what_one_process_writes(tmp_path, make_tiny_cfg):
+    """Two worker processes (bm2cp.sim.runner._run_workers) write byte for byte the files of one process and
+    report the same counts; the data are deterministic per scenario."""
+    cfg = make_tiny_cfg()
+    plan = RunPlan(counts={"train": 2, "test": 1}, frames=2, seed=4)
+    one = run_plan(cfg=cfg, plan=plan, out=tmp_path / "one", workers=1, progress=False)
+    two = run_plan(cfg=cfg, plan=plan, out=tmp_path / "two", workers=2, progress=False)
+    assert one == two == {"done": 3, "skipped": 0, "frames": 6}
+
+    def files(root):
+        return {p.relative_to(root): p.read_bytes() for p in sorted(root.rglob("*")) if p.is_file()}
+
+    a, b = files(tmp_path / "one"), files(tmp_path / "two")
+    assert a.keys() == b.keys() and all(a[k] == b[k] for k in a)
