@@ -83,10 +83,13 @@ class PreferenceSettings:
     ``importance_loss_weight`` times a BCE on each agent's GT footprint (:mod:`bm2cp.models.comm.importance`).
     ``detection_head``: the shared detection head's scores (the release's choice), on the maps that
     ``confidence_input`` names: ``fused_alone`` (each agent's map through the collaborative fusion on its own,
-    what the head is trained on) or ``features`` (the raw map).
+    what the head is trained on) or ``features`` (the raw map). ``train_selection``: what a collaborator sends in
+    training, ``mask`` (the preference mask, as at evaluation) or ``random_topk`` (Where2comm's random top-K of
+    the importance; :mod:`bm2cp.models.comm.preference`).
     """
 
     importance: Literal["learned", "detection_head"] = "learned"
+    train_selection: Literal["mask", "random_topk"] = "mask"
     importance_loss_weight: float = ranged(1.0, ge=0.0, le=MAX_WEIGHT)
     confidence_input: ConfidenceInput = "fused_alone"
     hybrid_threshold: float = ranged(0.0, ge=0.0, le=1.0)

@@ -47,3 +47,30 @@ def test_mask_and_sparse_messages():
     assert torch.equal(m0.values, feats.bev[1].reshape(3, 6).t()[[0, 1, 3, 5]])
     assert m0.num_value_elements == 12 and m0.num_elements == 16 and m0.num_bytes == 12 * 4 + 4 * 8
     assert m1.indices.tolist() == [0, 1, 5]
+
+
+def test_random_topk_in_training_the_mask_at_evaluation():
+    """``train_selection="random_topk"``: in training each agent sends its K most important cells (K random), not
+    the preference mask; at evaluation the preference mask as by default."""
+    modality = torch.tensor([[[L] * 3] * 2, [[H_, L, C_], [N_, L, L]]]).view(2, 1, 2, 3)
+    conf = torch.tensor([[0.1] * 6, [0.01, 0.6, 0.4, 0.9, 0.5, 0.7]]).view(2, 1, 2, 3)
+    args = dict(record_len=torch.tensor([2]), to_ego=torch.eye(4).repeat(2, 1, 1), confidence=conf)
+    default = PreferenceCommunication().eval()(_features(modality), **args).mask
+    comm = PreferenceCommunication(train_selection="random_topk")
+    assert torch.equal(comm.eval()(_features(modality), **args).mask, default)
+    comm.train()
+    seen = set()
+    for seed in range(20):
+        torch.manual_seed(seed)
+        sent = comm(_features(modality), **args).mask[1, 0].reshape(-1)
+        k = int(sent.sum())
+        order = torch.argsort(conf[1].reshape(-1), descending=True)
+        assert sent[order[:k]].tolist() == [1.0] * k and sent[order[k:]].sum() == 0  # the top k, nothing else
+        seen.add(k)
+    assert len(seen) >= 3  # K varies
+    try:
+        PreferenceCommunication(train_selection="all")
+    except ValueError as exc:
+        assert "train_selection" in str(exc)
+    else:
+        raise AssertionError("an unknown train_selection was accepted")

@@ -13,8 +13,13 @@
    shared sender -> ego transform). The ego uses its whole map and sends nothing to itself; a collaborator
    without features (neither of the model's sensors) sends nothing (:func:`~bm2cp.models.comm.send.send_cells`).
 
-The mask is a hard selection in training and testing alike (the release's "even agents send everything" left over
-from Where2comm is not reproduced); gradients flow through the sent values, not the selection.
+The mask is a hard selection in training and testing alike by default (``train_selection="mask"``; the release's
+"even agents send everything" left over from Where2comm is not reproduced); gradients flow through the sent
+values, not the selection. ``train_selection="random_topk"`` trains on Where2comm's selection instead (each
+collaborator's K most important cells, K uniform over all sparsities,
+:func:`~bm2cp.models.comm.where2comm.random_topk_selection`) and keeps the preference mask for evaluation: a
+choice the paper does not make, for a fusion that would otherwise see few collaborator cells in training (an
+agent without hybrid cells sends only cells of importance above 0.5).
 """
 
 from __future__ import annotations
@@ -23,7 +28,11 @@ import torch
 
 from bm2cp.models.comm.importance import ImportanceHead
 from bm2cp.models.comm.send import send_cells
+from bm2cp.models.comm.where2comm import random_topk_selection
 from bm2cp.models.parts import AgentFeatures, CellModality, CommOutput, Communication
+
+#: What a collaborator sends in training (module docstring).
+TRAIN_SELECTIONS = ("mask", "random_topk")
 
 
 class PreferenceCommunication(Communication):
@@ -34,6 +43,7 @@ class PreferenceCommunication(Communication):
             loss); ``None`` reads the detector's ``confidence`` instead.
         hybrid_threshold, lidar_threshold, camera_threshold, normal_threshold: per-category thresholds.
         no_hybrid_threshold: uniform threshold of an agent with no hybrid cell.
+        train_selection: ``mask`` (the preference mask in training too) or ``random_topk`` (module docstring).
     """
 
     def __init__(
@@ -45,8 +55,12 @@ class PreferenceCommunication(Communication):
         camera_threshold: float = 0.5,
         normal_threshold: float = 0.5,
         no_hybrid_threshold: float = 0.5,
+        train_selection: str = "mask",
     ) -> None:
         super().__init__()
+        if train_selection not in TRAIN_SELECTIONS:
+            raise ValueError(f"train_selection must be one of {TRAIN_SELECTIONS}, got {train_selection!r}")
+        self.train_selection = train_selection
         self.importance = importance
         self.needs_confidence = importance is None
         self.reads_maps = importance is not None  # its own head scores the maps
@@ -92,5 +106,8 @@ class PreferenceCommunication(Communication):
         modality = features.modality
         if modality is not None and tuple(modality.shape) != (a, 1, ny, nx):
             raise ValueError(f"modality {tuple(modality.shape)} does not match features {(a, 1, ny, nx)}")
-        selection = confidence.detach() > self.preference_map(modality, (a, 1, ny, nx), bev.device)
+        if self.training and self.train_selection == "random_topk":
+            selection = random_topk_selection(confidence.detach())
+        else:
+            selection = confidence.detach() > self.preference_map(modality, (a, 1, ny, nx), bev.device)
         return send_cells(features, record_len=record_len, to_ego=to_ego, selection=selection, importance=logits)

@@ -28,6 +28,16 @@ def gaussian_kernel(size: int, sigma: float) -> torch.Tensor:
     return (g / g.sum()).float().view(1, 1, size, size)
 
 
+def random_topk_selection(conf: torch.Tensor) -> torch.Tensor:
+    """(A, 1, H, W) scores -> (A, 1, H, W) {0, 1}: each agent's K highest-scoring cells, K drawn uniformly from
+    0 .. H * W - 1 per agent (``torch.rand``), so that a fusion trained on it sees every sparsity."""
+    a, _, h, w = conf.shape
+    k = (torch.rand(a, device=conf.device) * (h * w)).long()
+    order = torch.argsort(conf.reshape(a, -1), dim=1, descending=True)
+    rank = torch.empty_like(order).scatter_(1, order, torch.arange(h * w, device=conf.device).expand(a, -1))
+    return (rank < k[:, None]).to(conf.dtype).view(a, 1, h, w)
+
+
 class Where2commCommunication(Communication):
     """Confidence-thresholded sparse BEV messages.
 
@@ -57,12 +67,8 @@ class Where2commCommunication(Communication):
         conf = confidence.detach()
         if self.smooth_kernel:
             conf = F.conv2d(conf, self.kernel.to(conf.dtype), padding=self.smooth_kernel // 2)
-        a, _, h, w = conf.shape
         if self.training and self.random_topk_train:
-            k = (torch.rand(a, device=conf.device) * (h * w)).long()
-            order = torch.argsort(conf.view(a, -1), dim=1, descending=True)
-            rank = torch.empty_like(order).scatter_(1, order, torch.arange(h * w, device=conf.device).expand(a, -1))
-            return (rank < k[:, None]).to(conf.dtype).view(a, 1, h, w)
+            return random_topk_selection(conf)
         return (conf > self.threshold).to(conf.dtype)
 
     def forward(
