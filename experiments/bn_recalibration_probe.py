@@ -7,8 +7,8 @@ learned importance head reads them) besides the receiver's *fused* levels, and i
 deblocks' BatchNorm layers, whose running statistics then average the two distributions; at evaluation the
 detection path is normalised with that mix. This probe re-estimates the running statistics of the deblocks'
 BatchNorm layers from the detection path alone: it resets them, runs ``--frames`` training frames through the
-model in training mode without gradients (BatchNorm's cumulative average, momentum ``None``), with the sender's
-own decode run in evaluation mode (so that it neither uses nor updates the statistics), and writes a run folder
+model in training mode without gradients (BatchNorm's cumulative average, momentum ``None``; the sender's own
+decode is a side pass that neither uses nor updates them, :mod:`bm2cp.models.norm_stats`), and writes a run folder
 ``OUT_DIR`` (the run's ``config.yaml`` and ``checkpoints/step-00000000/model.safetensors``) for ``bm2cp eval``.
 It also prints, per layer, the mean absolute change of the running mean and the ratio of the running
 variances (new / old). Nothing but the BatchNorm buffers changes.
@@ -59,32 +59,6 @@ def _main(argv: list[str] | None) -> int:
     for bn in bns:
         bn.reset_running_stats()
         bn.momentum = None  # cumulative average over the frames below
-    decode = backbone.decode_levels
-    in_receive = {"on": False}
-
-    def sender_decode_in_eval(levels):
-        if in_receive["on"]:
-            return decode(levels)
-        was = [bn.training for bn in bns]
-        for bn in bns:
-            bn.eval()
-        try:
-            return decode(levels)
-        finally:
-            for bn, t in zip(bns, was):
-                bn.train(t)
-
-    receive = MultiScaleFeatureFusion.receive
-
-    def receive_flagged(self, *a, **k):
-        in_receive["on"] = True
-        try:
-            return receive(self, *a, **k)
-        finally:
-            in_receive["on"] = False
-
-    backbone.decode_levels = sender_decode_in_eval
-    MultiScaleFeatureFusion.receive = receive_flagged
     dataset = builders.build_dataset(cfg, "train", training=True, modalities=builders.model_modalities(model))
     n = min(args.frames, len(dataset))
     loader = DataLoader(builders.FrameSubset(dataset, count=n), batch_size=cfg.optim.batch_size,
@@ -93,8 +67,6 @@ def _main(argv: list[str] | None) -> int:
     with torch.no_grad():
         for batch in loader:
             model(batch)
-    MultiScaleFeatureFusion.receive = receive
-    del backbone.decode_levels
     model.eval()
     print(f"{cfg.model.name}: deblock BatchNorm statistics re-estimated on {n} training frames ({weights})\n")
     print("| layer | mean abs change of running mean | median var ratio new / old | min | max |")

@@ -18,6 +18,7 @@ from bm2cp.config import config_from_dict, ranged, read_yaml_mapping
 from bm2cp.errors import ConfigError
 from bm2cp.models.config import CONFIG_DIR, MAX_RANGE_M, MAX_WEIGHT, MAX_WIDTH, SCALES, DetectorConfig, merge_params
 from bm2cp.models.collaboration import ConfidenceInput
+from bm2cp.models.comm.preference import TrainSelection
 
 
 @dataclass(kw_only=True)
@@ -89,7 +90,7 @@ class PreferenceSettings:
     """
 
     importance: Literal["learned", "detection_head"] = "learned"
-    train_selection: Literal["mask", "random_topk"] = "mask"
+    train_selection: TrainSelection = "mask"
     importance_loss_weight: float = ranged(1.0, ge=0.0, le=MAX_WEIGHT)
     confidence_input: ConfidenceInput = "fused_alone"
     hybrid_threshold: float = ranged(0.0, ge=0.0, le=1.0)

@@ -565,6 +565,14 @@ def _make_special(folder: Path, victim: Path, special: str, kind: str) -> list[s
     return keep
 
 
+def _case_folder(work: Path, counter: list[int]) -> Path:
+    """A new empty folder ``work/case-N`` for the next case (``counter[0]`` counts the cases)."""
+    counter[0] += 1
+    folder = work / f"case-{counter[0]}"
+    folder.mkdir(parents=True)
+    return folder
+
+
 def special_target(work: Path) -> Target:
     """A FIFO, a folder, a symbolic link loop, a dangling link, a link to /dev/zero, ... where a config, its
     ``base:``, a dataset YAML / JSON / PCD / image, a key file, an NPZ or weights are expected: refused in one
@@ -574,9 +582,7 @@ def special_target(work: Path) -> Target:
 
     def parse(data: bytes) -> dict:
         case = _case(data)
-        counter[0] += 1
-        folder = work / f"case-{counter[0]}"
-        folder.mkdir(parents=True)
+        folder = _case_folder(work, counter)
         kind, special = case["kind"], case["special"]
         victim = folder / f"{_VICTIM}.{_KINDS[kind]}"
         keep = _make_special(folder, victim, special, kind)
@@ -647,9 +653,7 @@ def signals_target(work: Path) -> Target:
 
     def parse(data: bytes) -> dict:
         case = _case(data)
-        counter[0] += 1
-        folder = work / f"case-{counter[0]}"
-        folder.mkdir(parents=True)
+        folder = _case_folder(work, counter)
         signum = int(getattr(signal, case["signal"]))
         cmd = [sys.executable, "-m", "bm2cp.cli", "simulate", *_FORMATS[case["format"]], "--out", str(folder / "d"),
                "--scenarios", "6", "--frames", "200", "--workers", str(case["workers"]), "--no-progress",

@@ -24,6 +24,8 @@ agent without hybrid cells sends only cells of importance above 0.5).
 
 from __future__ import annotations
 
+from typing import Literal, get_args
+
 import torch
 
 from bm2cp.models.comm.importance import ImportanceHead
@@ -32,7 +34,8 @@ from bm2cp.models.comm.where2comm import random_topk_selection
 from bm2cp.models.parts import AgentFeatures, CellModality, CommOutput, Communication
 
 #: What a collaborator sends in training (module docstring).
-TRAIN_SELECTIONS = ("mask", "random_topk")
+TrainSelection = Literal["mask", "random_topk"]
+TRAIN_SELECTIONS: tuple[str, ...] = get_args(TrainSelection)
 
 
 class PreferenceCommunication(Communication):
@@ -55,7 +58,7 @@ class PreferenceCommunication(Communication):
         camera_threshold: float = 0.5,
         normal_threshold: float = 0.5,
         no_hybrid_threshold: float = 0.5,
-        train_selection: str = "mask",
+        train_selection: TrainSelection = "mask",
     ) -> None:
         super().__init__()
         if train_selection not in TRAIN_SELECTIONS:
