@@ -660,8 +660,11 @@ def signals_target(work: Path) -> Target:
                *_SIM_SMALL]
         env = {**os.environ, "OMP_NUM_THREADS": "1", "PYTHONUNBUFFERED": "1", "PYTHONPATH": str(_ROOT)}
         with open(folder / "stderr.txt", "w+b") as err:
+            # its own session: every process it starts is found; SIGINT at its default even where this test was
+            # started ignoring it (a background job), since a command keeps an ignored signal ignored
             proc = subprocess.Popen(cmd, cwd=folder, env=env, stdout=subprocess.DEVNULL, stderr=err,
-                                    start_new_session=True)  # its own session: every process it starts is found
+                                    start_new_session=True,
+                                    preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
             try:
                 deadline = time.monotonic() + _START_S
                 while time.monotonic() < deadline and proc.poll() is None \
