@@ -7,6 +7,12 @@ in the command's own process: it stops every descendant (SIGTERM, then SIGKILL f
 grace period), and raises :class:`Terminated` in the main thread, so that ``finally`` clauses still run (the
 run-folder lock is released, temporary files are removed); the CLI then exits with ``128 + signum``.
 
+Python swallows an exception raised where it cannot propagate (an at-fork callback such as ``logging``'s, a
+``__del__``, a weakref callback) and prints it as "Exception ignored". A :class:`Terminated` that lands there is
+not lost: the stop is remembered, the unraisable hook stays silent about it, whatever the block then raises (the
+data loader's "worker exited unexpectedly" once its workers are stopped) or returns becomes the
+:class:`Terminated` again at the block's end, and long loops call :func:`raise_if_stopped` at each step.
+
 A forked child that inherited the handler (a data-loader worker) is not the owner: there the signal keeps its
 default meaning (SIGINT raises KeyboardInterrupt, the others end the process).
 
@@ -20,6 +26,7 @@ import contextlib
 import multiprocessing
 import os
 import signal
+import sys
 import threading
 import time
 from collections.abc import Iterator
@@ -122,6 +129,28 @@ def stop_descendants(grace_s: float = GRACE_S) -> list[int]:
     return targets
 
 
+#: The signal that stopped the command, once a handled one arrived inside :func:`ending_children_on_signals`.
+_stopped_by: list[int] = []
+
+
+def raise_if_stopped() -> None:
+    """Raise :class:`Terminated` again if a handled signal arrived and its exception was swallowed on the way
+    (module docstring); a no-op otherwise. For loops that may outlive a swallowed stop (a training epoch)."""
+    if _stopped_by and os.getpid() == _owner[0]:
+        raise Terminated(_stopped_by[0])
+
+
+_owner: list[int] = [-1]
+
+
+def _silent_about_stops(previous_hook):
+    def hook(unraisable) -> None:
+        if unraisable.exc_type is not None and issubclass(unraisable.exc_type, Terminated):
+            return  # remembered in _stopped_by; re-raised by the block's end or raise_if_stopped
+        previous_hook(unraisable)
+    return hook
+
+
 @contextlib.contextmanager
 def ending_children_on_signals() -> Iterator[None]:
     """Within the block, a handled signal stops every descendant and raises :class:`Terminated` (module
@@ -142,6 +171,7 @@ def ending_children_on_signals() -> Iterator[None]:
             return
         for s in previous:  # one stop: a second signal while the children are stopped is ignored
             signal.signal(s, signal.SIG_IGN)
+        _stopped_by.append(signum)
         if hasattr(signal, "SIGCHLD"):
             # torch's data loader turns a worker's exit into an error of the main thread: these exits are ours
             signal.signal(signal.SIGCHLD, signal.SIG_DFL)
@@ -150,8 +180,23 @@ def ending_children_on_signals() -> Iterator[None]:
 
     for s in previous:
         signal.signal(s, handler)
+    _stopped_by.clear()
+    _owner[0] = owner
+    previous_hook = sys.unraisablehook
+    sys.unraisablehook = _silent_about_stops(previous_hook)
     try:
         yield
+    except Terminated:
+        raise
+    except BaseException as exc:
+        if _stopped_by:  # the stop was swallowed, and what followed from it (a stopped worker) surfaced instead
+            raise Terminated(_stopped_by[0]) from exc
+        raise
+    else:
+        if _stopped_by:
+            raise Terminated(_stopped_by[0])
     finally:
+        sys.unraisablehook = previous_hook
+        _owner[0] = -1
         for s, old in previous.items():
             signal.signal(s, old if old is not None else signal.SIG_DFL)

@@ -16,7 +16,8 @@ import pytest
 from bm2cp.data.opv2v import OPV2VWriter
 from bm2cp.data.types import AgentFrame, ScenarioFrame
 from bm2cp.geometry.poses import pose_from_xyz_yaw
-from bm2cp.processes import _parents, descendants, ending_children_on_signals, stop_descendants
+from bm2cp.processes import (Terminated, _parents, descendants, ending_children_on_signals, raise_if_stopped,
+                             stop_descendants)
 
 ROOT = Path(__file__).resolve().parents[1]
 PRETRAINED = ROOT / "bm2cp" / "pretrained"
@@ -145,3 +146,36 @@ def test_stop_descendants_ends_a_tree_and_the_context_restores_handlers():
     finally:
         if child.poll() is None:
             child.kill()
+
+
+class _StopsInDel:
+    """Delivers the command's SIGTERM handler where Python swallows exceptions (a ``__del__``), as the at-fork
+    callback of ``logging`` did when the signal landed there in CI."""
+
+    def __del__(self):
+        signal.getsignal(signal.SIGTERM)(signal.SIGTERM, None)
+
+
+@pytest.mark.parametrize("then", ["raises", "loops", "returns"])
+def test_a_stop_swallowed_where_exceptions_cannot_propagate_is_not_lost(then, capsys):
+    """The swallowed Terminated is silent (no "Exception ignored" traceback) and comes back: as the cause of what
+    the block raises next (the data loader's error once its workers are stopped), at the next step of a loop
+    (``raise_if_stopped``), or at the block's end when it returns."""
+    raise_if_stopped()  # outside the context: nothing to raise
+    with pytest.raises(Terminated) as info:
+        with ending_children_on_signals():
+            obj = _StopsInDel()
+            del obj  # the handler runs in __del__; its Terminated is unraisable
+            if then == "raises":
+                raise RuntimeError("DataLoader worker (pid(s) 1) exited unexpectedly")
+            if then == "loops":
+                for _ in range(3):
+                    raise_if_stopped()
+                pytest.fail("raise_if_stopped did not raise")
+    assert info.value.signum == signal.SIGTERM
+    if then == "raises":
+        assert isinstance(info.value.__cause__, RuntimeError)
+    err = capsys.readouterr().err
+    assert "Exception ignored" not in err and "Traceback" not in err, err
+    raise_if_stopped()  # the stop belonged to that block only
+    assert signal.getsignal(signal.SIGTERM) is not signal.SIG_IGN

@@ -17,6 +17,7 @@ from tqdm import tqdm
 
 from bm2cp.engine.distributed import all_gather_tensors
 from bm2cp.eval.frames import FrameResult, frame_result
+from bm2cp.processes import raise_if_stopped
 
 
 @torch.no_grad()
@@ -30,6 +31,7 @@ def run_inference(model: torch.nn.Module, loader: Iterable, indices: Sequence[in
     bar = tqdm(loader, desc=desc, disable=not progress, leave=False, dynamic_ncols=True)
     try:
         for batch in bar:
+            raise_if_stopped()  # a stop whose exception was swallowed on the way (bm2cp.processes)
             batch = batch.to(device)
             output = model(batch)
             detections = model.postprocess(output, batch)

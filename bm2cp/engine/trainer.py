@@ -46,6 +46,7 @@ from bm2cp.engine.schedule import cosine_lr, multistep_lr, set_lr
 from bm2cp.errors import BM2CPError, CheckpointError
 from bm2cp.engine.run_lock import LOCK_FILE, RunFolderLock
 from bm2cp.output_paths import PathRole, check_no_clash, check_output_folder
+from bm2cp.processes import raise_if_stopped
 
 ComponentFactory = Callable[[ExperimentConfig], Components]
 StepHook = Callable[[TrainState], None]
@@ -261,6 +262,7 @@ class _Trainer:
         self.model.train()
         try:
             for batch in loader:
+                raise_if_stopped()  # a stop whose exception was swallowed (an at-fork callback) ends the epoch
                 if cfg.optim.schedule == "cosine":
                     lr = self._lr(state.epoch, state.epoch_step, steps_in_epoch)
                     set_lr(self.optimizer, lr)
