@@ -78,8 +78,10 @@ case $cmd in
           [ -f "$out/${m}_nocam.yaml" ] || $BM2CP eval "$runs/$m" "data.root=$data" --split test \
             --sensors ego=lidar,nearby=lidar --save-predictions "$out/${m}_nocam.npz" --out "$out/${m}_nocam.yaml" \
             > "$out/${m}_nocam.eval.log" 2>&1
+          depth=()  # the same scenes with depth images: hidden boxes are not camera-seen, and pixels count
+          [ -d "$data-opv2v" ] && depth=(--depth-root "$data-opv2v")
           "$PY" experiments/visibility_recall.py "$runs/$m" "$out/$m.npz" "$out/${m}_nocam.npz" "data.root=$data" \
-            > "$out/${m}_visibility.md"
+            "${depth[@]}" > "$out/${m}_visibility.md"
           "$PY" experiments/comm_cells.py "$runs/$m" "data.root=$data" --split test > "$out/${m}_comm_cells.txt"
           depth_data=$data
           [ -d "$data-opv2v" ] && depth_data=$data-opv2v

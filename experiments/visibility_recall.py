@@ -10,11 +10,18 @@ and their GT must equal the dataset's. The GT boxes seen by the ego and by a col
 relative yaw of the two agents. Prints a markdown table (recall in percent), with the GT counts as last row,
 then one of how tightly the detections that find each box (BEV IoU >= 0.1) localise it, per group
 (:mod:`bm2cp.eval.localization`).
+
+``--depth-root DIR``: who-sees-what by camera is read from the same scenes written in the OPV2V layout at DIR
+(``lite48.sh data`` writes ``dair-lite-48-opv2v`` beside ``dair-lite-48``), whose depth images tell hidden
+boxes and how many pixels show each box; frames are matched by scene and order within it, and their GT must
+agree. Without depth images (the DAIR layout has none) a box counts as camera-seen when its centre is in view,
+hidden or not, and the pixel split stays empty.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 from pathlib import Path
 
@@ -44,6 +51,8 @@ def _main(argv: list[str] | None) -> int:
     p.add_argument("--iou", type=float, default=0.5, help="BEV IoU a detection needs (default 0.5)")
     p.add_argument("--score", type=float, default=0.2, help="score a detection needs (default 0.2)")
     p.add_argument("--min-points", type=int, default=5, help="points that make a box seen (default 5)")
+    p.add_argument("--depth-root", type=Path, default=None,
+                   help="the same scenes in the OPV2V layout, with depth images: camera visibility from there")
     args = p.parse_intermixed_args(argv)  # files, overrides and options in any order
     overrides = [i for i in args.items if "=" in i]
     paths = [Path(i) for i in args.items if "=" not in i]
@@ -68,6 +77,9 @@ def _main(argv: list[str] | None) -> int:
         sample = dataset[position[i]]
         gt_boxes[i] = np.asarray(sample.gt_boxes).reshape(-1, 7)
         visibility[i] = box_visibility(sample, min_points=args.min_points)
+    if args.depth_root is not None:
+        _camera_visibility_from(args.depth_root, cfg, split, list(dataset.frames), wanted, position, gt_boxes,
+                                visibility, p)
 
     print(f"Recall (%) at BEV IoU {args.iou}, score > {args.score}; a box is seen with >= {args.min_points} "
           f"LiDAR points of an agent ({split} split of {cfg.data.dataset_root})\n")
@@ -91,6 +103,41 @@ def _main(argv: list[str] | None) -> int:
                                      for f in s.frames), score_threshold=args.score, min_points=args.min_points)
         print("\n".join(localization_rows(path.stem, groups)))
     return 0
+
+
+def _camera_visibility_from(root: Path, cfg, split: str, frames: list[tuple[str, str]], wanted: list[str],
+                            position: dict[str, int], gt_boxes: dict, visibility: dict,
+                            p: argparse.ArgumentParser) -> None:
+    """Replace each wanted frame's camera fields by those of the same frame (scene, order in it) under ``root``."""
+    other = build_dataset(dataclasses.replace(cfg, data=dataclasses.replace(cfg.data, root=str(root))), split,
+                          training=False, modalities="both")
+
+    def by_scene(pairs) -> dict[str, list[int]]:
+        out: dict[str, list[int]] = {}
+        for k in sorted(range(len(pairs)), key=lambda k: (pairs[k][0], int(pairs[k][1]))):
+            out.setdefault(pairs[k][0], []).append(k)
+        return out
+
+    ours, theirs = by_scene(frames), by_scene(other.frames)
+    for i in wanted:
+        scene = frames[position[i]][0]
+        if len(theirs.get(scene, [])) != len(ours[scene]):
+            p.error(f"{root}: scene {scene!r} has {len(theirs.get(scene, []))} {split} frames, "
+                    f"{cfg.data.dataset_root} has {len(ours[scene])}")
+        n = ours[scene].index(position[i])
+        sample = other[theirs[scene][n]]
+        gt = np.asarray(sample.gt_boxes, dtype=np.float64).reshape(-1, 7)
+        ours_gt = gt_boxes[i]
+        # the layouts list the same boxes in different orders: match them by centre
+        dist = np.linalg.norm(ours_gt[:, None, :3] - gt[None, :, :3], axis=-1) if len(gt) else np.zeros((0, 0))
+        match = dist.argmin(1) if len(gt) else np.zeros(0, np.int64)
+        if gt.shape != ours_gt.shape or (len(gt) and (dist[np.arange(len(gt)), match].max() > 1e-3
+                                                       or len(set(match.tolist())) != len(gt))):
+            p.error(f"{root}: frame {n} of scene {scene!r} has other GT than {i!r} "
+                    f"({len(gt)} boxes against {len(ours_gt)}); is it the same simulation?")
+        seen = box_visibility(sample)
+        pixels = None if seen.camera_pixels is None else seen.camera_pixels[match]
+        visibility[i] = dataclasses.replace(visibility[i], camera_seen=seen.camera_seen[match], camera_pixels=pixels)
 
 
 if __name__ == "__main__":

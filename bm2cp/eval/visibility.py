@@ -11,7 +11,10 @@ channels from views about 90 degrees apart, and this split shows whether that co
 Two more splits, not exclusive with the groups: boxes an ego camera sees (:func:`seen_by_camera`, needs the
 sample's camera views; with a depth image, occluded boxes do not count) while the ego LiDAR has fewer than
 ``min_points`` points on them (where only the camera, or a collaborator, can find the box), and the BEV
-distance of the box centre from the ego (:data:`DISTANCE_BINS`).
+distance of the box centre from the ego (:data:`DISTANCE_BINS`). The camera split is split again by how much
+of the box the camera shows (:func:`visible_pixels`, with depth images only): a box is "seen" from 4 pixels,
+and :data:`CAMERA_PIXELS` is about one cell of the lite camera trunk's feature map (stride 8 on the
+256 x 144 resize of dair-lite's 480 x 270 images: 15 x 15 written pixels).
 """
 
 from __future__ import annotations
@@ -21,7 +24,7 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
-from bm2cp.data.camera_visibility import seen_by_camera
+from bm2cp.data.camera_visibility import seen_by_camera, visible_pixels
 from bm2cp.data.sample import CooperativeSample
 from bm2cp.geometry.boxes import points_in_boxes
 from bm2cp.geometry.iou import bev_iou
@@ -30,7 +33,9 @@ GROUPS = ("ego only", "ego and others", "others only", "nobody")
 YAW_BINS = ((0.0, 30.0), (30.0, 150.0), (150.0, 180.0))
 #: BEV distance bins (m) of the box centre from the ego LiDAR; the last is open.
 DISTANCE_BINS = ((0.0, 20.0), (20.0, 35.0), (35.0, float("inf")))
-EXTRA = ("ego camera, few ego points",) + tuple(
+#: Visible pixels (written image) from which a camera-seen box counts as shown well (module docstring).
+CAMERA_PIXELS = 256
+EXTRA = ("ego camera, few ego points", f"ego camera >= {CAMERA_PIXELS} px, few ego points") + tuple(
     f"{int(lo)}-{int(hi)} m" if hi != float("inf") else f">= {int(lo)} m" for lo, hi in DISTANCE_BINS)
 
 
@@ -45,6 +50,8 @@ class BoxVisibility:
             collaborators that see the box; 0 where none does.
         camera_seen: (M,) bool, an ego camera sees the box (False without ego cameras).
         distance: (M,) float, BEV distance (m) of the box centre from the ego LiDAR.
+        camera_pixels: (M,) int, the most pixels of the box any ego camera shows (:func:`visible_pixels`);
+            None where an ego camera has no depth image (the pixel split is then empty).
     """
 
     ego_points: np.ndarray
@@ -52,10 +59,13 @@ class BoxVisibility:
     relative_yaw_deg: np.ndarray
     camera_seen: np.ndarray
     distance: np.ndarray
+    camera_pixels: np.ndarray | None = None
 
     def extra(self, min_points: int = 5) -> np.ndarray:
         """(len(EXTRA), M) bool membership of the :data:`EXTRA` splits."""
-        rows = [self.camera_seen & (self.ego_points < min_points)]
+        few = self.ego_points < min_points
+        shown = np.zeros_like(few) if self.camera_pixels is None else self.camera_pixels >= CAMERA_PIXELS
+        rows = [self.camera_seen & few, self.camera_seen & shown & few]
         rows += [(self.distance >= lo) & (self.distance < hi) for lo, hi in DISTANCE_BINS]
         return np.stack(rows) if len(self.distance) else np.zeros((len(EXTRA), 0), dtype=bool)
 
@@ -87,10 +97,15 @@ def box_visibility(sample: CooperativeSample, *, min_points: int = 5) -> BoxVisi
         dyaw = abs(float(np.degrees(np.arctan2(t[1, 0], t[0, 0]))))
         yaw = np.where(count >= min_points, np.maximum(yaw, dyaw), yaw)
     seen = np.zeros(m, dtype=bool)
+    pixels: np.ndarray | None = np.zeros(m, dtype=np.int64)
     for cam in (sample.agents[0].cameras or []) if m else []:
         seen |= seen_by_camera(cam, gt)
+        if cam.depth is None:
+            pixels = None
+        elif pixels is not None:
+            pixels = np.maximum(pixels, visible_pixels(cam, gt))
     return BoxVisibility(ego_points=ego, other_points=others, relative_yaw_deg=yaw, camera_seen=seen,
-                         distance=np.hypot(gt[:, 0], gt[:, 1]))
+                         distance=np.hypot(gt[:, 0], gt[:, 1]), camera_pixels=pixels)
 
 
 def detected(pred_boxes: np.ndarray, pred_scores: np.ndarray, gt_boxes: np.ndarray, *, iou_threshold: float,

@@ -78,6 +78,15 @@ def test_train_eval_score_through_the_cli(dataset, tmp_path, capsys):
     out = subprocess.run([sys.executable, str(script), str(run), str(preds)], check=True, capture_output=True,
                          text=True).stdout
     assert "| GT boxes | 0 | 4 | 0 | 0 | 4 | 0 | 0 |" in out and "| preds |" in out
+    # Camera visibility from the same scenes in another folder (here: the same one), boxes matched by centre.
+    again = subprocess.run([sys.executable, str(script), str(run), str(preds), "--depth-root", str(dataset)],
+                           check=True, capture_output=True, text=True).stdout
+    assert again.splitlines()[2:] == out.splitlines()[2:]
+    empty = tmp_path / "empty"
+    (empty / "test").mkdir(parents=True)
+    other = subprocess.run([sys.executable, str(script), str(run), str(preds), "--depth-root", str(empty)],
+                           capture_output=True, text=True)
+    assert other.returncode == 2 and "Traceback" not in other.stderr, other.stderr
     bad = subprocess.run([sys.executable, str(script), str(run), str(tmp_path / "late.json")], capture_output=True,
                          text=True)
     assert bad.returncode == 2 and "late.json" in bad.stderr and "Traceback" not in bad.stderr

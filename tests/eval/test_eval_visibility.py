@@ -72,9 +72,9 @@ def test_detected_and_group_recall() -> None:
     np.testing.assert_array_equal(r.yaw_totals, [0, 2, 0])
     assert r.recall() == [0.5, 0.5, 0.0, 0.0] and r.yaw_recall() == [None, 0.5, None]
     # distances 5, 15, 25, 35 m: 0-20 m holds A (hit) and B, 20-35 m C, >= 35 m D; no camera in these samples
-    np.testing.assert_array_equal(r.extra_totals, [0, 4, 2, 2])
-    np.testing.assert_array_equal(r.extra_hits, [0, 2, 0, 0])
-    assert table_row("m", r) == "| m | 50.0 | 50.0 | 0.0 | 0.0 |  | 50.0 |  |  | 50.0 | 0.0 | 0.0 |"
+    np.testing.assert_array_equal(r.extra_totals, [0, 0, 4, 2, 2])
+    np.testing.assert_array_equal(r.extra_hits, [0, 0, 2, 0, 0])
+    assert table_row("m", r) == "| m | 50.0 | 50.0 | 0.0 | 0.0 |  | 50.0 |  |  |  | 50.0 | 0.0 | 0.0 |"
     assert GroupRecall.empty().recall() == [None] * 4
 
 
@@ -93,3 +93,17 @@ def test_camera_seen_with_few_ego_points() -> None:
     np.testing.assert_array_equal(vis.camera_seen, [False, False, True, True])
     np.testing.assert_array_equal(vis.extra(5)[0], [False, False, True, True])
     np.testing.assert_array_equal(vis.extra(3)[0], [False, False, True, False])  # D's 3 points are enough
+    assert vis.camera_pixels is None  # no depth image: how much of a box is shown is unknown, that split empty
+    np.testing.assert_array_equal(vis.extra(5)[1], [False] * 4)
+
+
+def test_camera_pixel_split_keeps_boxes_shown_by_enough_pixels() -> None:
+    import dataclasses
+
+    from bm2cp.eval.visibility import CAMERA_PIXELS, box_visibility
+
+    vis = dataclasses.replace(box_visibility(_sample()), camera_seen=np.array([True, True, True, True]),
+                              camera_pixels=np.array([900, 10, CAMERA_PIXELS, CAMERA_PIXELS - 1]))
+    # ego points 8, 6, 0, 3: A and B have enough; C is shown by exactly the threshold, D by one pixel less
+    np.testing.assert_array_equal(vis.extra(5)[0], [False, False, True, True])
+    np.testing.assert_array_equal(vis.extra(5)[1], [False, False, True, False])

@@ -3,7 +3,9 @@
 import numpy as np
 
 from bm2cp.data.types import AgentFrame, CameraView
-from bm2cp.data.camera_visibility import seen_by_camera
+import pytest
+
+from bm2cp.data.camera_visibility import seen_by_camera, visible_pixels
 from bm2cp.sim.camera_value import CameraValue, measure_agent
 
 CV_TO_LIDAR = np.array([[0.0, 0.0, 1.0, 0.0], [-1.0, 0.0, 0.0, 0.0], [0.0, -1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]])
@@ -42,6 +44,21 @@ def test_seen_unless_occluded_behind_or_too_far():
     # Without a depth image only the centre test decides: the hidden box counts as seen.
     assert seen_by_camera(_camera(None), target[None]).tolist() == [True]
     assert seen_by_camera(_camera(None), np.zeros((0, 7))).shape == (0,)
+
+
+def test_visible_pixels_count_what_the_depth_image_shows_of_each_box():
+    near, far, behind = _box(10.0, 2.0), _box(40.0, -4.0), _box(-20.0)
+    boxes = np.stack([near, far, behind])
+    count = visible_pixels(_camera(_depth_of_front_faces(boxes[:2])), boxes)
+    # the front face of a 1.8 x 1.5 m box at depth z covers about (F 1.8 / z) x (F 1.5 / z) pixels (its bottom
+    # margin excluded); the box behind the camera shows none
+    assert count[2] == 0 and count[0] > 4 * count[1] > 0
+    assert abs(count[0] - (F * 1.8 / 8.0) * (F * 1.35 / 8.0)) < 0.25 * count[0]
+    wall = np.array([8.0, 0.0, 0.0, 0.2, 6.0, 4.0, 0.0])
+    assert visible_pixels(_camera(_depth_of_front_faces(np.stack([_box(20.0), wall]))), _box(20.0)[None])[0] == 0
+    assert visible_pixels(_camera(_depth_of_front_faces(boxes[:1])), np.zeros((0, 7))).shape == (0,)
+    with pytest.raises(ValueError, match="no depth image"):
+        visible_pixels(_camera(None), boxes)
 
 
 def test_measure_agent_counts_camera_only_boxes():
