@@ -129,8 +129,10 @@ def stop_descendants(grace_s: float = GRACE_S) -> list[int]:
     return targets
 
 
-#: The signal that stopped the command, once a handled one arrived inside :func:`ending_children_on_signals`.
+#: The signal that stopped the command, once a handled one arrived inside :func:`ending_children_on_signals`,
+#: and the pid of the process that owns that block (-1 outside it).
 _stopped_by: list[int] = []
+_owner: list[int] = [-1]
 
 
 def raise_if_stopped() -> None:
@@ -138,9 +140,6 @@ def raise_if_stopped() -> None:
     (module docstring); a no-op otherwise. For loops that may outlive a swallowed stop (a training epoch)."""
     if _stopped_by and os.getpid() == _owner[0]:
         raise Terminated(_stopped_by[0])
-
-
-_owner: list[int] = [-1]
 
 
 def _silent_about_stops(previous_hook):
