@@ -18,7 +18,7 @@ from bm2cp.config import config_from_dict, ranged, read_yaml_mapping
 from bm2cp.errors import ConfigError
 from bm2cp.models.config import CONFIG_DIR, MAX_RANGE_M, MAX_WEIGHT, MAX_WIDTH, SCALES, DetectorConfig, merge_params
 from bm2cp.models.collaboration import ConfidenceInput
-from bm2cp.models.comm.preference import TrainSelection
+from bm2cp.models.comm.preference import ImportanceGradient, TrainSelection
 
 
 @dataclass(kw_only=True)
@@ -86,11 +86,13 @@ class PreferenceSettings:
     ``confidence_input`` names: ``fused_alone`` (each agent's map through the collaborative fusion on its own,
     what the head is trained on) or ``features`` (the raw map). ``train_selection``: what a collaborator sends in
     training, ``mask`` (the preference mask, as at evaluation) or ``random_topk`` (Where2comm's random top-K of
-    the importance; :mod:`bm2cp.models.comm.preference`).
+    the importance; :mod:`bm2cp.models.comm.preference`). ``importance_gradient``: what the importance loss
+    trains, ``backbone`` (the head and the map it reads) or ``head`` (the head alone, on the detached map).
     """
 
     importance: Literal["learned", "detection_head"] = "learned"
     train_selection: TrainSelection = "mask"
+    importance_gradient: ImportanceGradient = "backbone"
     importance_loss_weight: float = ranged(1.0, ge=0.0, le=MAX_WEIGHT)
     confidence_input: ConfidenceInput = "fused_alone"
     hybrid_threshold: float = ranged(0.0, ge=0.0, le=1.0)

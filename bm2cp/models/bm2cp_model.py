@@ -84,7 +84,7 @@ def build_bm2cp_from_config(cfg: BM2CPConfig) -> CollaborativeDetector:
         importance=ImportanceHead(channels=head_channels) if learned else None,
         hybrid_threshold=p.hybrid_threshold, lidar_threshold=p.lidar_threshold, camera_threshold=p.camera_threshold,
         normal_threshold=p.normal_threshold, no_hybrid_threshold=p.no_hybrid_threshold,
-        train_selection=p.train_selection,
+        train_selection=p.train_selection, importance_gradient=p.importance_gradient,
     )
     head_grid = lidar.grid.downsample(backbone.stride)
     losses: list[AuxiliaryLoss] = []

@@ -118,7 +118,11 @@ def test_config_presets_overrides_and_errors():
     cfg = bm2cp_config({"camera": {"depth_mode": "ego", "num_bins": 98, "d_max": 100.0}, "collab": {"strategy": "max"}})
     assert (cfg.bm2cp.camera.depth_mode, cfg.bm2cp.camera.num_bins, cfg.bm2cp.collab.strategy) == ("ego", 98, "max")
     assert cfg.bm2cp.modal.strategy == "biased"  # untouched sections keep the preset
-    for bad in ({"cameraa": {}}, {"comm": {}}, {"camera": {"depth_mode": "bogus"}}, {"scale": "huge"},
+    pref = {"preference": {"train_selection": "random_topk", "importance_gradient": "head"}}
+    comm = build_model("bm2cp", {**TINY, **pref}).communication
+    assert (comm.train_selection, comm.importance_gradient) == ("random_topk", "head")
+    for bad in ({"preference": {"importance_gradient": "all"}}, {"preference": {"train_selection": "every"}},
+                {"cameraa": {}}, {"comm": {}}, {"camera": {"depth_mode": "bogus"}}, {"scale": "huge"},
                 {"camera": {"d_min": 60.0}}, {"camera": {"occupancy_eps": 0.01}}, {"camera": {"z_range": [1.0, -3.0]}}):
         with pytest.raises(ConfigError):
             bm2cp_config(bad)

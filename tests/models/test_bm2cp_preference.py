@@ -74,3 +74,32 @@ def test_random_topk_in_training_the_mask_at_evaluation():
         assert "train_selection" in str(exc)
     else:
         raise AssertionError("an unknown train_selection was accepted")
+
+
+def test_importance_gradient_reaches_the_map_only_when_asked():
+    """``importance_gradient="head"``: the importance head trains on a detached map (no gradient into what the
+    backbone made); ``backbone`` (default): the map gets the gradient too. The selection is the same."""
+    from bm2cp.models.comm.importance import ImportanceHead
+
+    modality = torch.tensor([[[L] * 3] * 2, [[H_, L, C_], [N_, L, L]]]).view(2, 1, 2, 3)
+    args = dict(record_len=torch.tensor([2]), to_ego=torch.eye(4).repeat(2, 1, 1), confidence=None)
+    masks = {}
+    for mode in ("backbone", "head"):
+        torch.manual_seed(0)
+        comm = PreferenceCommunication(importance=ImportanceHead(channels=3), importance_gradient=mode)
+        feats = _features(modality)
+        bev = feats.bev.clone().requires_grad_(True)
+        out = comm(AgentFeatures(bev=bev, grid=feats.grid, valid=feats.valid, occupancy=feats.occupancy,
+                                 modality=modality), **args)
+        out.importance.sum().backward()
+        head_grad = comm.importance.net[0].weight.grad
+        assert head_grad is not None and head_grad.abs().sum() > 0
+        assert (bev.grad is not None and bev.grad.abs().sum() > 0) == (mode == "backbone")
+        masks[mode] = out.mask
+    assert torch.equal(masks["backbone"], masks["head"])
+    try:
+        PreferenceCommunication(importance_gradient="none")
+    except ValueError as exc:
+        assert "importance_gradient" in str(exc)
+    else:
+        raise AssertionError("an unknown importance_gradient was accepted")

@@ -20,6 +20,11 @@ collaborator's K most important cells, K uniform over all sparsities,
 :func:`~bm2cp.models.comm.where2comm.random_topk_selection`) and keeps the preference mask for evaluation: a
 choice the paper does not make, for a fusion that would otherwise see few collaborator cells in training (an
 agent without hybrid cells sends only cells of importance above 0.5).
+
+``importance_gradient`` says where the importance loss's gradient goes: ``backbone`` (default) into the map
+the head reads too, so the shared backbone (in the multi-scale model: its stages, deblocks and shrink header,
+through the sender's side pass) also learns the GT footprint beside detection; ``head``: the map is detached,
+only the head learns to read it. The paper trains its ``f_cls`` with the detector; the choice is ours.
 """
 
 from __future__ import annotations
@@ -36,6 +41,9 @@ from bm2cp.models.parts import AgentFeatures, CellModality, CommOutput, Communic
 #: What a collaborator sends in training (module docstring).
 TrainSelection = Literal["mask", "random_topk"]
 TRAIN_SELECTIONS: tuple[str, ...] = get_args(TrainSelection)
+#: What the importance loss trains (module docstring).
+ImportanceGradient = Literal["backbone", "head"]
+IMPORTANCE_GRADIENTS: tuple[str, ...] = get_args(ImportanceGradient)
 
 
 class PreferenceCommunication(Communication):
@@ -47,6 +55,8 @@ class PreferenceCommunication(Communication):
         hybrid_threshold, lidar_threshold, camera_threshold, normal_threshold: per-category thresholds.
         no_hybrid_threshold: uniform threshold of an agent with no hybrid cell.
         train_selection: ``mask`` (the preference mask in training too) or ``random_topk`` (module docstring).
+        importance_gradient: ``backbone`` (the head's map receives the importance gradient) or ``head`` (the
+            map is detached; module docstring).
     """
 
     def __init__(
@@ -59,11 +69,15 @@ class PreferenceCommunication(Communication):
         normal_threshold: float = 0.5,
         no_hybrid_threshold: float = 0.5,
         train_selection: TrainSelection = "mask",
+        importance_gradient: ImportanceGradient = "backbone",
     ) -> None:
         super().__init__()
         if train_selection not in TRAIN_SELECTIONS:
             raise ValueError(f"train_selection must be one of {TRAIN_SELECTIONS}, got {train_selection!r}")
+        if importance_gradient not in IMPORTANCE_GRADIENTS:
+            raise ValueError(f"importance_gradient must be one of {IMPORTANCE_GRADIENTS}, got {importance_gradient!r}")
         self.train_selection = train_selection
+        self.importance_gradient = importance_gradient
         self.importance = importance
         self.needs_confidence = importance is None
         self.reads_maps = importance is not None  # its own head scores the maps
@@ -100,7 +114,7 @@ class PreferenceCommunication(Communication):
         a, _, ny, nx = bev.shape
         logits = None
         if self.importance is not None:
-            logits = self.importance(bev)
+            logits = self.importance(bev if self.importance_gradient == "backbone" else bev.detach())
             confidence = torch.sigmoid(logits)
         if confidence is None:
             raise ValueError("BM2CP communication needs the per-agent confidence map (needs_confidence=True)")
