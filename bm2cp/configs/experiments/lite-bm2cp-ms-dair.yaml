@@ -15,3 +15,7 @@ model:
       multiscale: true
     backbone:
       shrink_channels: 64
+    preference:
+      # Where2comm's random top-K of the importance in training, the preference mask at evaluation (our
+      # choice, bm2cp/models/comm/preference.py; measured against the mask in experiments/results/dair48-v3)
+      train_selection: random_topk
