@@ -1,3 +1,4 @@
+import pytest
 import torch
 
 from bm2cp.models.comm.preference import PreferenceCommunication
@@ -68,12 +69,8 @@ def test_random_topk_in_training_the_mask_at_evaluation():
         assert sent[order[:k]].tolist() == [1.0] * k and sent[order[k:]].sum() == 0  # the top k, nothing else
         seen.add(k)
     assert len(seen) >= 3  # K varies
-    try:
+    with pytest.raises(ValueError, match="train_selection"):
         PreferenceCommunication(train_selection="all")
-    except ValueError as exc:
-        assert "train_selection" in str(exc)
-    else:
-        raise AssertionError("an unknown train_selection was accepted")
 
 
 def test_importance_gradient_reaches_the_map_only_when_asked():
@@ -97,9 +94,5 @@ def test_importance_gradient_reaches_the_map_only_when_asked():
         assert (bev.grad is not None and bev.grad.abs().sum() > 0) == (mode == "backbone")
         masks[mode] = out.mask
     assert torch.equal(masks["backbone"], masks["head"])
-    try:
+    with pytest.raises(ValueError, match="importance_gradient"):
         PreferenceCommunication(importance_gradient="none")
-    except ValueError as exc:
-        assert "importance_gradient" in str(exc)
-    else:
-        raise AssertionError("an unknown importance_gradient was accepted")
