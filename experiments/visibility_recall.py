@@ -33,7 +33,8 @@ from bm2cp.engine.experiment import load_experiment
 from bm2cp.errors import BM2CPError
 from bm2cp.eval.predictions import load_predictions
 from bm2cp.eval.localization import group_localization, localization_header, localization_rows
-from bm2cp.eval.visibility import box_visibility, group_recall, table_header, table_row, totals_row
+from bm2cp.eval.visibility import (box_visibility, ego_camera_visibility, group_recall, table_header, table_row,
+                                   totals_row)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -135,9 +136,9 @@ def _camera_visibility_from(root: Path, cfg, split: str, frames: list[tuple[str,
                                                        or len(set(match.tolist())) != len(gt))):
             p.error(f"{root}: frame {n} of scene {scene!r} has other GT than {i!r} "
                     f"({len(gt)} boxes against {len(ours_gt)}); is it the same simulation?")
-        seen = box_visibility(sample)
-        pixels = None if seen.camera_pixels is None else seen.camera_pixels[match]
-        visibility[i] = dataclasses.replace(visibility[i], camera_seen=seen.camera_seen[match], camera_pixels=pixels)
+        seen, pixels = ego_camera_visibility(sample)  # the camera fields only: no point counts
+        visibility[i] = dataclasses.replace(visibility[i], camera_seen=seen[match],
+                                            camera_pixels=None if pixels is None else pixels[match])
 
 
 if __name__ == "__main__":

@@ -19,7 +19,11 @@ from bm2cp.data.types import CameraView
 from bm2cp.geometry.boxes import boxes_to_corners, points_in_boxes
 
 
-def seen_by_camera(cam: CameraView, boxes: np.ndarray, *, d_max: float = 50.0, min_pixels: int = 4,
+#: Pixels of a box its depth image must show for the camera to see it (module docstring's ``min_pixels``).
+SEEN_PIXELS = 4
+
+
+def seen_by_camera(cam: CameraView, boxes: np.ndarray, *, d_max: float = 50.0, min_pixels: int = SEEN_PIXELS,
                    margin: float = 0.15) -> np.ndarray:
     """(N,) bool: which ``boxes`` (N, 7, this agent's LiDAR frame) the camera sees (see the module docstring)."""
     if cam.depth is None:

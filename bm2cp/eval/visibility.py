@@ -24,7 +24,7 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
-from bm2cp.data.camera_visibility import seen_by_camera, visible_pixels
+from bm2cp.data.camera_visibility import SEEN_PIXELS, seen_by_camera, visible_pixels
 from bm2cp.data.sample import CooperativeSample
 from bm2cp.geometry.boxes import points_in_boxes
 from bm2cp.geometry.iou import bev_iou
@@ -96,16 +96,29 @@ def box_visibility(sample: CooperativeSample, *, min_points: int = 5) -> BoxVisi
         others += count
         dyaw = abs(float(np.degrees(np.arctan2(t[1, 0], t[0, 0]))))
         yaw = np.where(count >= min_points, np.maximum(yaw, dyaw), yaw)
+    seen, pixels = ego_camera_visibility(sample)
+    return BoxVisibility(ego_points=ego, other_points=others, relative_yaw_deg=yaw, camera_seen=seen,
+                         distance=np.hypot(gt[:, 0], gt[:, 1]), camera_pixels=pixels)
+
+
+def ego_camera_visibility(sample: CooperativeSample) -> tuple[np.ndarray, np.ndarray | None]:
+    """(M,) bool: an ego camera sees the GT box (:func:`seen_by_camera`), and (M,) int: the most pixels any ego
+    camera shows of it (:func:`visible_pixels`; None where an ego camera has no depth image). Each camera's
+    pixels are counted once: with a depth image, seen is ``pixels >= min_pixels``."""
+    gt = np.asarray(sample.gt_boxes, dtype=np.float64).reshape(-1, 7)
+    m = len(gt)
     seen = np.zeros(m, dtype=bool)
     pixels: np.ndarray | None = np.zeros(m, dtype=np.int64)
     for cam in (sample.agents[0].cameras or []) if m else []:
-        seen |= seen_by_camera(cam, gt)
         if cam.depth is None:
+            seen |= seen_by_camera(cam, gt)
             pixels = None
-        elif pixels is not None:
-            pixels = np.maximum(pixels, visible_pixels(cam, gt))
-    return BoxVisibility(ego_points=ego, other_points=others, relative_yaw_deg=yaw, camera_seen=seen,
-                         distance=np.hypot(gt[:, 0], gt[:, 1]), camera_pixels=pixels)
+            continue
+        count = visible_pixels(cam, gt)
+        seen |= count >= SEEN_PIXELS
+        if pixels is not None:
+            pixels = np.maximum(pixels, count)
+    return seen, pixels
 
 
 def detected(pred_boxes: np.ndarray, pred_scores: np.ndarray, gt_boxes: np.ndarray, *, iou_threshold: float,
